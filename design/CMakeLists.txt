@@ -28,6 +28,8 @@ add_library(truckopt_design
   contact_command.cpp
   evaluation_db.cpp
   optimize_command.cpp
+  pareto_command.cpp
+  study.cpp
   profile_table.cpp
   profile_io.cpp
   report.cpp

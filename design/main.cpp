@@ -8,7 +8,9 @@
 
 #include "catalog.hpp"
 #include "contact_command.hpp"
+#include "mpi_evaluation.hpp"
 #include "optimize_command.hpp"
+#include "pareto_command.hpp"
 #include "stability_command.hpp"
 #include "config.hpp"
 #include "run_directory.hpp"
@@ -16,6 +18,7 @@
 #include "simulate_command.hpp"
 
 int main(int argc, char** argv) {
+  const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
   CLI::App app{"truckopt: freight-car curving simulation and suspension design"};
   app.require_subcommand(1);
   app.set_version_flag("--version", truckopt::tool_version());
@@ -68,6 +71,15 @@ int main(int argc, char** argv) {
   optimize->add_flag("--resume", op.resume, "answer finished evaluations from the folder's evaluations.db");
   optimize->add_flag("--no-figures", op.no_figures, "skip the gnuplot figures");
 
+  truckopt::ParetoArgs pa;
+  CLI::App* pareto = app.add_subcommand(
+      "pareto", "The front of a trade-off (critical speed against curving) over a design space");
+  pareto->add_option("study", pa.study, "study YAML")->required();
+  pareto->add_option("--set", pa.overrides, "override a key of the study")->take_all();
+  pareto->add_option("--out", pa.out, "output folder (default: a new folder under runs/)");
+  pareto->add_flag("--resume", pa.resume, "answer finished evaluations from the folder's evaluations.db");
+  pareto->add_flag("--no-figures", pa.no_figures, "skip the gnuplot figures");
+
   CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
   std::string entry;
   cat->add_option("name", entry, "case to print (baseline, coulomb, radial)");
@@ -93,5 +105,6 @@ int main(int argc, char** argv) {
   if (*contact) return truckopt::run_contact(con);
   if (*stability) return truckopt::run_stability(st);
   if (*optimize) return truckopt::run_optimize(op);
+  if (*pareto) return truckopt::run_pareto(pa);
   return truckopt::run_simulate(sim);
 }

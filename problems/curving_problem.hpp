@@ -2,7 +2,9 @@
 // the optimiser minimises, with the critical speed as a penalty or a constraint.
 #pragma once
 
+#include <algorithm>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "critical_speed.hpp"
@@ -13,6 +15,10 @@
 namespace truckopt {
 
 enum class CurvingMetric { wear_work, peak_flange_force };
+// The objectives of a trade-off study (the Pareto front): each minimised, the critical
+// speed as -v_c in m/s, the curving metrics as their aggregate scaled by the baseline's.
+enum class TradeoffObjective { critical_speed, wear_work, peak_flange_force };
+std::string to_string(TradeoffObjective o);
 enum class Aggregate { weighted_sum, worst_case, ks };
 
 struct CurvingProblemSetup {
@@ -31,30 +37,47 @@ struct CurvingProblemSetup {
   double l_over_v_limit = 0.0;      // 0: none; else the 50 ms sustained wheel L/V must stay
                                     // below it on every scenario
   double failure_value = 100.0;     // a design whose run fails scores this (baseline = 1)
-  int threads = 1;
+  std::vector<TradeoffObjective> objectives;  // two or three: a multi-objective problem
+                                              // (metric and target speed then unused)
+  int threads = 1;                  // scenarios of one design, or designs of a batch
 };
 
 // Minimise the aggregate of metric / baseline metric over the scenarios, plus
 // weight * critical_speed_penalty when a target speed is set. With `constrained`, the
 // critical speed is a constraint (1 - v_c / v_target <= 0) instead of a penalty, and so is
 // an L/V limit (max sustained L/V / limit - 1 <= 0; as a penalty: weight * excess^2).
+// With `objectives`, the fitness is those objectives and the L/V limit is a constraint
+// (pagmo's multi-objective methods turn it into their penalty).
 class CurvingProblem : public Problem {
  public:
   CurvingProblem(std::shared_ptr<const CurvingProblemSetup> setup, bool constrained);
   std::vector<double> fitness(const std::vector<double>& unit) const override;
   std::vector<double> fitness(const std::vector<double>& unit, std::string& details) const override;
+  // Designs in parallel (one thread each), the scenarios of each in turn.
+  std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
+                                        const EvaluationFinished& finished = {}) const override;
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const override;
   std::size_t get_nic() const override {
     if (!constrained_) return 0;
-    return (s_->target_speed > 0 ? 1 : 0) + (s_->l_over_v_limit > 0 ? 1 : 0);
+    return (s_->target_speed > 0 && s_->objectives.empty() ? 1 : 0) + (s_->l_over_v_limit > 0 ? 1 : 0);
   }
-  const std::vector<double>& baseline_metrics() const { return baseline_; }
+  std::size_t get_nobj() const override { return std::max<std::size_t>(1, s_->objectives.size()); }
+  // The fitness of a car outside the design space (a conventional truck to compare with),
+  // on the same scenarios and scales.
+  std::vector<double> vehicle_fitness(const VehicleParams& p, std::string& details) const {
+    return evaluate_vehicle(p, details, s_->threads);
+  }
+  const std::vector<double>& baseline_metrics() const {
+    return s_->metric == CurvingMetric::wear_work ? baseline_wear_ : baseline_flange_;
+  }
 
  private:
-  double metric(const ScenarioResult& r) const;
+  std::vector<double> evaluate_vehicle(const VehicleParams& p, std::string& details, int threads) const;
+  double aggregate(const std::vector<ScenarioResult>& runs, CurvingMetric m) const;
+  double critical_speed_of(const VehicleParams& p) const;  // m/s, 0 when unstable throughout
   std::shared_ptr<const CurvingProblemSetup> s_;
   bool constrained_;
-  std::vector<double> baseline_;  // the base design's metric per scenario (the scale)
+  std::vector<double> baseline_wear_, baseline_flange_;  // the base design's, per scenario (the scales)
 };
 
 }  // namespace truckopt

@@ -1,7 +1,5 @@
 #include "evaluation_store.hpp"
 
-#include <chrono>
-
 namespace truckopt {
 
 std::vector<double> CachedProblem::fitness(const std::vector<double>& x) const {
@@ -9,13 +7,35 @@ std::vector<double> CachedProblem::fitness(const std::vector<double>& x) const {
     ++reused_;
     return *f;
   }
-  const auto start = std::chrono::steady_clock::now();
-  std::string details;
-  std::vector<double> f = inner_.fitness(x, details);
+  const Evaluation e = timed_evaluation(inner_, x);
   ++computed_;
-  store_->record(
-      {x, f, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), details});
-  return f;
+  store_->record(e);
+  return e.fitness;
+}
+
+std::vector<Evaluation> CachedProblem::batch_fitness(const std::vector<std::vector<double>>& xs,
+                                                     const EvaluationFinished& finished) const {
+  std::vector<Evaluation> out(xs.size());
+  std::vector<std::vector<double>> missing;
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    if (std::optional<std::vector<double>> f = store_->find(xs[i])) {
+      ++reused_;
+      out[i] = Evaluation{xs[i], *f, 0.0, "reused"};
+      if (finished) finished(i, out[i]);
+    } else {
+      missing.push_back(xs[i]);
+      where.push_back(i);
+    }
+  }
+  if (missing.empty()) return out;
+  const std::vector<Evaluation> fresh = inner_.batch_fitness(missing, [&](std::size_t k, const Evaluation& e) {
+    ++computed_;
+    store_->record(e);  // as it finishes: a run killed mid-batch keeps the finished ones
+    if (finished) finished(where[k], e);
+  });
+  for (std::size_t k = 0; k < fresh.size(); ++k) out[where[k]] = fresh[k];
+  return out;
 }
 
 }  // namespace truckopt

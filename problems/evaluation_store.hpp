@@ -13,12 +13,7 @@
 
 namespace truckopt {
 
-struct EvaluationRecord {
-  std::vector<double> x;        // unit coordinates, as the solver asked
-  std::vector<double> fitness;  // [f, g...]
-  double wall_time = 0.0;       // s
-  std::string details;          // per-scenario metrics and statuses, as the problem tells
-};
+using EvaluationRecord = Evaluation;
 
 class EvaluationStore {
  public:
@@ -36,10 +31,15 @@ class CachedProblem : public Problem {
   CachedProblem(const Problem& inner, std::shared_ptr<EvaluationStore> store)
       : inner_(inner), store_(std::move(store)) {}
   std::vector<double> fitness(const std::vector<double>& x) const override;
+  // The known designs from the store; the others in one batch of the inner problem, each
+  // recorded as it finishes.
+  std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
+                                        const EvaluationFinished& finished = {}) const override;
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const override {
     return inner_.get_bounds();
   }
   std::size_t get_nic() const override { return inner_.get_nic(); }
+  std::size_t get_nobj() const override { return inner_.get_nobj(); }
   long reused() const { return reused_; }
   long computed() const { return computed_; }
 

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
 
 namespace truckopt {
@@ -115,14 +114,10 @@ class Nlp : public Ipopt::TNLP {
         probes.push_back(up);
         probes.push_back(down);
       }
-      std::vector<std::vector<double>> values(probes.size());
-      std::size_t next = 0;
-      while (next < probes.size()) {  // batches of `threads` probes
-        std::vector<std::future<std::vector<double>>> batch;
-        for (int t = 0; t < std::max(1, o_.threads) && next < probes.size(); ++t, ++next)
-          batch.push_back(std::async(std::launch::async, [this, &probes, next] { return p_.fitness(probes[next]); }));
-        for (std::size_t k = 0; k < batch.size(); ++k) values[next - batch.size() + k] = batch[k].get();
-      }
+      // One batch: the problem runs the probes in parallel (threads, or MPI ranks).
+      const std::vector<Evaluation> probed = p_.batch_fitness(probes);
+      std::vector<std::vector<double>> values;
+      for (const Evaluation& e : probed) values.push_back(e.fitness);
       best_.evaluations += static_cast<int>(probes.size());
       last_.jacobian.assign((1 + m_) * n_, 0.0);
       for (std::size_t i = 0; i < n_; ++i)

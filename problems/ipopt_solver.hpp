@@ -1,6 +1,7 @@
 // Ipopt, through its TNLP interface (Debian's pagmo is built without it). Ipopt 3.11 cannot
 // difference the objective itself, so gradients and constraint Jacobians come from central
-// differences computed here, the 2n probes of each evaluated in parallel; the Hessian is
+// differences computed here, the 2n probes of each one batch of the problem (run in parallel
+// by problems that can); the Hessian is
 // Ipopt's limited-memory approximation. Suits smooth formulations (KS aggregate, penalty
 // instead of the worst case) of problems whose evaluations are cheap enough for 2n per
 // step. Ipopt's linear solver (MUMPS) is not thread-safe: never run two solves at once.
@@ -15,7 +16,6 @@ struct IpoptOptions {
   int max_iterations = 100;
   double tolerance = 1e-8;       // Ipopt's tol (scaled KKT error)
   double difference_step = 1e-5; // in the problem's coordinates (the unit box for designs)
-  int threads = 1;               // for the difference probes; the problem must be thread-safe
 };
 
 OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>& x0,

@@ -1,33 +1,99 @@
 #include "pagmo_solver.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include <pagmo/algorithms/moead.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/nspso.hpp>
+#include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/hypervolume.hpp>
-#include <pagmo/utils/multi_objective.hpp>
 
 namespace truckopt {
 
 bool parse_multi_objective_algorithm(const std::string& name, MultiObjectiveAlgorithm& out) {
   if (name == "nsga2") out = MultiObjectiveAlgorithm::nsga2;
   else if (name == "moead") out = MultiObjectiveAlgorithm::moead;
+  else if (name == "nspso") out = MultiObjectiveAlgorithm::nspso;
   else return false;
   return true;
 }
 
+std::string to_string(MultiObjectiveAlgorithm a) {
+  switch (a) {
+    case MultiObjectiveAlgorithm::nsga2: return "nsga2";
+    case MultiObjectiveAlgorithm::moead: return "moead";
+    case MultiObjectiveAlgorithm::nspso: return "nspso";
+  }
+  return "?";
+}
+
 namespace {
 
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  bool better = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] > b[k]) return false;
+    better = better || a[k] < b[k];
+  }
+  return better;
+}
+
+}  // namespace
+
+std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    bool keep = true;
+    for (std::size_t j = 0; j < f.size() && keep; ++j)
+      keep = !(dominates(f[j], f[i]) || (j < i && f[j] == f[i]));
+    if (keep) out.push_back(i);
+  }
+  return out;
+}
+
+double hypervolume(const std::vector<std::vector<double>>& f, const std::vector<double>& reference) {
+  std::vector<pagmo::vector_double> inside;
+  for (const std::vector<double>& p : f) {
+    bool in = true;
+    for (std::size_t k = 0; k < p.size(); ++k) in = in && p[k] < reference[k];
+    if (in) inside.push_back(p);
+  }
+  return inside.empty() ? 0.0 : pagmo::hypervolume(inside, false).compute(reference);
+}
+
+namespace {
+
+// Every evaluation in the order asked, and the front of the generations finished so far.
+struct Archive {
+  std::vector<std::vector<double>> x, f;
+  std::vector<double> hypervolume;
+  std::vector<double> reference;
+  std::size_t population = 0;
+  GenerationFinished progress;
+
+  void add(const std::vector<double>& xi, const std::vector<double>& fi) {
+    x.push_back(xi);
+    f.push_back(fi);
+    if (f.size() % population) return;
+    std::vector<std::vector<double>> front;
+    for (std::size_t i : non_dominated(f)) front.push_back(f[i]);
+    hypervolume.push_back(truckopt::hypervolume(front, reference));
+    if (progress) progress(static_cast<unsigned>(hypervolume.size() - 1), hypervolume.back(), static_cast<long>(f.size()));
+  }
+};
+
 // pagmo's user-defined problem: default-, copy- and move-constructible, copied often, so
-// it holds the problem by pointer (the caller keeps it alive for the search).
+// it holds the problem and the archive by pointer (pareto_front keeps them alive).
 struct Udp {
   const Problem* problem = nullptr;
+  Archive* archive = nullptr;
   double penalty = 0.0;
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    const std::vector<double> full = problem->fitness(x);
+
+  pagmo::vector_double penalised(const std::vector<double>& full) const {
     const std::size_t k = problem->get_nobj();
     double p = 0.0;
     for (std::size_t i = k; i < full.size(); ++i) p += std::max(0.0, full[i]) * std::max(0.0, full[i]);
@@ -35,15 +101,54 @@ struct Udp {
     for (double& v : f) v += penalty * p;
     return f;
   }
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {  // MOEA/D's offspring
+    pagmo::vector_double f = penalised(problem->fitness(x));
+    archive->add(x, f);
+    return f;
+  }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return problem->get_bounds(); }
   pagmo::vector_double::size_type get_nobj() const { return problem->get_nobj(); }
 };
 
-pagmo::algorithm one_generation(const MultiObjectiveOptions& o, unsigned seed) {
+// pagmo's user-defined batch evaluator: the whole batch to Problem::batch_fitness.
+struct Batch {
+  pagmo::vector_double operator()(const pagmo::problem& p, const pagmo::vector_double& dvs) const {
+    const Udp& udp = *p.extract<Udp>();
+    const std::size_t n = p.get_nx();
+    std::vector<std::vector<double>> xs;
+    for (std::size_t i = 0; i < dvs.size(); i += n)
+      xs.emplace_back(dvs.begin() + static_cast<long>(i), dvs.begin() + static_cast<long>(i + n));
+    const std::vector<Evaluation> done = udp.problem->batch_fitness(xs);
+    pagmo::vector_double out;
+    for (std::size_t i = 0; i < done.size(); ++i) {  // in batch order: the archive is deterministic
+      const pagmo::vector_double f = udp.penalised(done[i].fitness);
+      udp.archive->add(xs[i], f);
+      out.insert(out.end(), f.begin(), f.end());
+    }
+    return out;
+  }
+};
+
+pagmo::algorithm make_algorithm(const MultiObjectiveOptions& o, std::size_t dimension, std::size_t nobj) {
+  const double mutation = 1.0 / static_cast<double>(dimension);  // Deb's 1/n per variable
   switch (o.algorithm) {
-    case MultiObjectiveAlgorithm::nsga2: return pagmo::algorithm(pagmo::nsga2(1, 0.95, 10., 0.01, 50., seed));
-    case MultiObjectiveAlgorithm::moead:
-      return pagmo::algorithm(pagmo::moead(1, "grid", "tchebycheff", 20, 1.0, 0.5, 20., 0.9, 2, true, seed));
+    case MultiObjectiveAlgorithm::nsga2: {
+      pagmo::nsga2 a(o.generations, 0.95, 10., mutation, 50., o.seed);
+      a.set_bfe(pagmo::bfe(Batch{}));
+      return pagmo::algorithm(a);
+    }
+    case MultiObjectiveAlgorithm::nspso: {
+      // pagmo's defaults but for the leader range (its 60 % of the front suits large
+      // populations): Coello's c1 = c2 = 2, chi = 1.
+      pagmo::nspso a(o.generations, 0.6, 2.0, 2.0, 1.0, 0.5, 20u, "crowding distance", false, o.seed);
+      a.set_bfe(pagmo::bfe(Batch{}));
+      return pagmo::algorithm(a);
+    }
+    case MultiObjectiveAlgorithm::moead: {
+      const unsigned neighbours = std::max(2u, std::min(20u, o.population - 1));
+      return pagmo::algorithm(pagmo::moead(o.generations, nobj == 2 ? "grid" : "low discrepancy",
+                                           "tchebycheff", neighbours, 1.0, 0.5, 20., 0.9, 2, true, o.seed));
+    }
   }
   throw std::invalid_argument("unknown multi-objective algorithm");
 }
@@ -51,36 +156,28 @@ pagmo::algorithm one_generation(const MultiObjectiveOptions& o, unsigned seed) {
 }  // namespace
 
 ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& o,
-                         const std::vector<double>& reference) {
+                         const std::vector<double>& reference, const GenerationFinished& progress) {
   if (problem.get_nobj() < 2) throw std::invalid_argument("pareto: the problem has one objective");
   if (o.algorithm == MultiObjectiveAlgorithm::nsga2 && (o.population < 8 || o.population % 4 != 0))
     throw std::invalid_argument("pareto: NSGA-II needs a population that is a multiple of 4, at least 8");
+  if (o.population < 3) throw std::invalid_argument("pareto: the population needs at least 3 designs");
   if (reference.size() != problem.get_nobj())
     throw std::invalid_argument("pareto: the reference point needs one value per objective");
-  pagmo::population pop(pagmo::problem(Udp{&problem, o.penalty}), o.population, o.seed);
+  Archive archive;
+  archive.reference = reference;
+  archive.population = o.population;
+  archive.progress = progress;
+  const pagmo::problem prob(Udp{&problem, &archive, o.penalty});
+  pagmo::population pop(prob, pagmo::bfe(Batch{}), o.population, o.seed);
+  make_algorithm(o, problem.get_bounds().first.size(), problem.get_nobj()).evolve(pop);
+
   ParetoFront front;
-  for (unsigned g = 0; g < o.generations; ++g) {
-    // One generation at a time, each with its own seed, so that the front can be measured
-    // per generation and the run is the same whatever is measured.
-    pop = one_generation(o, o.seed + 1 + g).evolve(pop);
-    const auto fronts = std::get<0>(pagmo::fast_non_dominated_sorting(pop.get_f()));
-    // Only points better than the reference in every objective enclose volume.
-    std::vector<pagmo::vector_double> pts;
-    for (auto i : fronts.front()) {
-      const pagmo::vector_double& f = pop.get_f()[i];
-      bool inside = true;
-      for (std::size_t k = 0; k < f.size(); ++k) inside = inside && f[k] < reference[k];
-      if (inside) pts.push_back(f);
-    }
-    front.hypervolume.push_back(pts.empty() ? 0.0 : pagmo::hypervolume(pts, false).compute(reference));
+  for (std::size_t i : non_dominated(archive.f)) {
+    front.x.push_back(archive.x[i]);
+    front.f.push_back(archive.f[i]);
   }
-  const auto fronts = std::get<0>(pagmo::fast_non_dominated_sorting(pop.get_f()));
-  for (auto i : fronts.front()) {
-    front.x.push_back(pop.get_x()[i]);
-    front.f.push_back(pop.get_f()[i]);
-  }
-  // The population holds its own copy of the problem, which counted every evaluation.
-  front.evaluations = static_cast<long>(pop.get_problem().get_fevals());
+  front.hypervolume = archive.hypervolume;
+  front.evaluations = static_cast<long>(archive.f.size());
   return front;
 }
 

@@ -1,12 +1,23 @@
-// Multi-objective search with pagmo 2 (NSGA-II, MOEA/D) on the same Problem shape
-// as the single-objective solvers, with get_nobj() > 1. pagmo's multi-objective methods
-// reject nonlinear constraints, so constraints become a penalty added to every objective:
-// penalty * sum max(0, g)^2 (said here rather than with pagmo's `unconstrain`, so that the
-// penalty is the same one the single-objective adapters use). NSPSO is left out: it keeps
-// particle velocities inside the algorithm object, so the one-generation-at-a-time loop
-// below (needed to measure the front per generation) would reset them every step.
+// Multi-objective search with pagmo 2 (NSGA-II, MOEA/D, NSPSO) on the same Problem shape
+// as the single-objective solvers, with get_nobj() > 1.
+//
+// Constraints: pagmo's multi-objective methods reject nonlinear constraints, so they become
+// a penalty added to every objective, penalty * sum max(0, g)^2 (here rather than pagmo's
+// `unconstrain`, so that it is the same penalty the single-objective adapters use).
+//
+// Batches: NSGA-II and NSPSO evaluate each generation through pagmo's batch fitness
+// evaluator, which hands it to Problem::batch_fitness in one piece (threads, or MPI ranks,
+// and the evaluation store); MOEA/D is steady-state (each offspring updates its neighbours
+// before the next is made) and asks one design at a time. The initial population is one
+// batch for all three.
+//
+// The front: every design evaluated goes into an archive, and the front reported is the
+// archive's non-dominated set, so no good design a population later lost is dropped. Each
+// generation makes `population` designs, so its hypervolume is the archive's after
+// population * (g + 1) evaluations.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,8 +25,9 @@
 
 namespace truckopt {
 
-enum class MultiObjectiveAlgorithm { nsga2, moead };
+enum class MultiObjectiveAlgorithm { nsga2, moead, nspso };
 bool parse_multi_objective_algorithm(const std::string& name, MultiObjectiveAlgorithm& out);
+std::string to_string(MultiObjectiveAlgorithm a);
 
 struct MultiObjectiveOptions {
   MultiObjectiveAlgorithm algorithm = MultiObjectiveAlgorithm::nsga2;
@@ -26,14 +38,22 @@ struct MultiObjectiveOptions {
 };
 
 struct ParetoFront {
-  std::vector<std::vector<double>> x, f;       // the non-dominated designs and objectives
-  std::vector<double> hypervolume;             // of the population's front, per generation
+  std::vector<std::vector<double>> x, f;  // the non-dominated designs and their objectives
+  std::vector<double> hypervolume;        // after the initial population, then each generation
   long evaluations = 0;
 };
 
+// Called after the initial population (generation 0) and each generation.
+using GenerationFinished = std::function<void(unsigned generation, double hypervolume, long evaluations)>;
+
 // Minimises every objective; `reference` is the hypervolume's reference point (worse than
-// every front point in every objective).
+// the front in every objective: points not better than it in all enclose no volume).
 ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& options,
-                         const std::vector<double>& reference);
+                         const std::vector<double>& reference, const GenerationFinished& progress = {});
+
+// The non-dominated subset of `f` (indices, in order; duplicates keep the first).
+std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f);
+// The hypervolume `f` dominates up to `reference` (points outside it count nothing).
+double hypervolume(const std::vector<std::vector<double>>& f, const std::vector<double>& reference);
 
 }  // namespace truckopt

@@ -4,11 +4,24 @@
 // them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace truckopt {
+
+// One finished evaluation, as the evaluation store keeps it.
+struct Evaluation {
+  std::vector<double> x;        // as the solver asked (the unit box for designs)
+  std::vector<double> fitness;  // [f..., g...]
+  double wall_time = 0.0;       // s
+  std::string details;          // per-scenario metrics and statuses, as the problem tells
+};
+
+// Called once per design of a batch as soon as it is finished (from any thread, never two
+// at once), with its index in the batch.
+using EvaluationFinished = std::function<void(std::size_t index, const Evaluation&)>;
 
 class Problem {
  public:
@@ -21,9 +34,22 @@ class Problem {
     details.clear();
     return fitness(x);
   }
+  // Many designs at once (a generation, a set of difference probes, a sweep): problems
+  // that can run them in parallel, here or on other machines, override this. The result
+  // is the same as evaluating them one by one, in any order.
+  virtual std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
+                                                const EvaluationFinished& finished = {}) const;
   virtual std::pair<std::vector<double>, std::vector<double>> get_bounds() const = 0;
   virtual std::size_t get_nic() const { return 0; }  // number of inequality constraints
   virtual std::size_t get_nobj() const { return 1; }  // objectives before the constraints
 };
+
+// Evaluates one design, timing it (the building block of every batch).
+Evaluation timed_evaluation(const Problem& problem, const std::vector<double>& x);
+
+// Runs `xs` on `threads` workers through `evaluate_one`, reporting each as it finishes.
+std::vector<Evaluation> parallel_batch(const std::vector<std::vector<double>>& xs, int threads,
+                                       const std::function<Evaluation(const std::vector<double>&)>& evaluate_one,
+                                       const EvaluationFinished& finished);
 
 }  // namespace truckopt

@@ -26,3 +26,11 @@ if(TARGET truckopt)
   target_compile_definitions(truckopt_tests PRIVATE TRUCKOPT_EXE="$<TARGET_FILE:truckopt>")
 endif()
 target_include_directories(truckopt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The MPI backend across 1, 2 and 3 ranks (tests/mpi_fronts.sh).
+find_program(MPIRUN mpirun)
+if(TARGET truckopt AND MPIRUN)
+  add_test(NAME MpiEvaluation.IdenticalFrontsFor1To3Ranks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_fronts.sh $<TARGET_FILE:truckopt>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/pareto_small.yaml)
+endif()

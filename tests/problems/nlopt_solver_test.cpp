@@ -82,11 +82,23 @@ TEST(NloptConstrained, PenaltyMethodsStayFeasibleOnHs21) {
   EXPECT_NEAR(r.f, -99.96, 1e-2);
 }
 
-// Ipopt on the same problems, with the gradients differenced here (2 threads for the probes).
+// BoundedQuadratic that counts its batches: Ipopt's 2n difference probes come as one.
+struct CountingQuadratic : BoundedQuadratic {
+  mutable std::vector<std::size_t> batches;
+  std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
+                                        const EvaluationFinished& finished) const override {
+    batches.push_back(xs.size());
+    return Problem::batch_fitness(xs, finished);
+  }
+};
+
+// Ipopt on the same problems, with the gradients differenced here.
 TEST(Ipopt, FindsTheBoundedQuadraticsClippedMinimum) {
   IpoptOptions o;
-  o.threads = 2;
-  const OptimizeResult r = minimize_ipopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, o);
+  const CountingQuadratic q;
+  const OptimizeResult r = minimize_ipopt(q, {0.5, 0.5, 0.5}, o);
+  ASSERT_FALSE(q.batches.empty());
+  for (std::size_t b : q.batches) EXPECT_EQ(b, 6u);
   ASSERT_EQ(r.x.size(), 3u) << r.status;
   EXPECT_NEAR(r.x[0], 0.3, 1e-4);
   EXPECT_NEAR(r.x[1], 0.7, 1e-4);

@@ -1,5 +1,7 @@
 // Multi-objective search (problems/pagmo_solver.cpp) on ZDT1 written as one of our
-// Problems, against the hypervolume of its true front.
+// Problems, against the hypervolume of its true front: each algorithm reaches 98 % of it
+// (measured at 99.5 % NSGA-II, 99.3 % MOEA/D, 99.8 % NSPSO with population 40, 120
+// generations, seed 1).
 #include "pagmo_solver.hpp"
 
 #include <gtest/gtest.h>
@@ -34,10 +36,10 @@ TEST(ParetoFront, Nsga2ReachesMostOfZdt1sTrueHypervolume) {
   o.generations = 120;
   const ParetoFront f = pareto_front(Zdt1{}, o, {1.1, 1.1});
   ASSERT_FALSE(f.f.empty());
-  EXPECT_GT(f.hypervolume.back(), 0.95 * kTrueHypervolume);
+  EXPECT_GT(f.hypervolume.back(), 0.98 * kTrueHypervolume);
   EXPECT_LE(f.hypervolume.back(), kTrueHypervolume + 1e-9);
   EXPECT_GE(f.hypervolume.back(), f.hypervolume.front());  // it improved
-  EXPECT_EQ(f.hypervolume.size(), 120u);
+  EXPECT_EQ(f.hypervolume.size(), 121u);  // the initial population, then each generation
   // NSGA-II evaluates the initial population and one offspring population per generation.
   EXPECT_EQ(f.evaluations, 40L * 121L);
   // The front points lie near the true front f2 = 1 - sqrt(f1).
@@ -54,7 +56,71 @@ TEST(ParetoFront, MoeadRunsThroughTheSameMachinery) {
   o.generations = 120;
   const ParetoFront f = pareto_front(Zdt1{}, o, {1.1, 1.1});
   ASSERT_FALSE(f.f.empty());
-  EXPECT_GT(f.hypervolume.back(), 0.9 * kTrueHypervolume);
+  EXPECT_GT(f.hypervolume.back(), 0.98 * kTrueHypervolume);
+  EXPECT_EQ(f.evaluations, 40L * 121L);  // one offspring per subproblem and generation
+}
+
+TEST(ParetoFront, NspsoRunsThroughTheSameMachinery) {
+  MultiObjectiveOptions o;
+  o.algorithm = MultiObjectiveAlgorithm::nspso;
+  o.population = 40;
+  o.generations = 120;
+  const ParetoFront f = pareto_front(Zdt1{}, o, {1.1, 1.1});
+  ASSERT_FALSE(f.f.empty());
+  EXPECT_GT(f.hypervolume.back(), 0.98 * kTrueHypervolume);
+  EXPECT_EQ(f.evaluations, 40L * 121L);
+}
+
+// ZDT1 that counts its batches: the generations of NSGA-II and NSPSO must arrive whole.
+struct CountingZdt1 : Zdt1 {
+  mutable std::vector<std::size_t> batches;
+  std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
+                                        const EvaluationFinished& finished) const override {
+    batches.push_back(xs.size());
+    return Problem::batch_fitness(xs, finished);
+  }
+};
+
+TEST(ParetoFront, EachGenerationIsOneBatch) {
+  for (MultiObjectiveAlgorithm a : {MultiObjectiveAlgorithm::nsga2, MultiObjectiveAlgorithm::nspso}) {
+    MultiObjectiveOptions o;
+    o.algorithm = a;
+    o.population = 12;
+    o.generations = 5;
+    CountingZdt1 p;
+    std::vector<unsigned> seen;
+    pareto_front(p, o, {1.1, 1.1}, [&](unsigned g, double, long) { seen.push_back(g); });
+    EXPECT_EQ(p.batches, std::vector<std::size_t>(6, 12)) << to_string(a);
+    EXPECT_EQ(seen, (std::vector<unsigned>{0, 1, 2, 3, 4, 5})) << to_string(a);
+  }
+}
+
+// A constraint becomes a penalty: f1 + f2 >= 1.2 (g = 1.2 - f1 - f2 <= 0) cuts the
+// front's knee away, so no reported point may violate it by much.
+struct ConstrainedZdt1 : Zdt1 {
+  std::vector<double> fitness(const std::vector<double>& x) const override {
+    std::vector<double> f = Zdt1::fitness(x);
+    f.push_back(1.2 - f[0] - f[1]);
+    return f;
+  }
+  std::size_t get_nic() const override { return 1; }
+};
+
+TEST(ParetoFront, ConstraintsArePenalised) {
+  MultiObjectiveOptions o;
+  o.population = 24;
+  o.generations = 60;
+  const ParetoFront f = pareto_front(ConstrainedZdt1{}, o, {1.1, 1.1});
+  ASSERT_FALSE(f.f.empty());
+  for (const auto& p : f.f) EXPECT_GT(p[0] + p[1], 1.2 - 0.02);
+}
+
+TEST(ParetoFront, NonDominatedAndHypervolume) {
+  const std::vector<std::vector<double>> f{{1, 3}, {2, 2}, {2, 2}, {3, 3}, {3, 1}};
+  EXPECT_EQ(non_dominated(f), (std::vector<std::size_t>{0, 1, 4}));
+  // Staircase of (1,3), (2,2), (3,1) up to (4,4): 3 + 2 + 1.
+  EXPECT_DOUBLE_EQ(hypervolume({{1, 3}, {2, 2}, {3, 1}}, {4, 4}), 6.0);
+  EXPECT_DOUBLE_EQ(hypervolume({{5, 1}}, {4, 4}), 0.0);  // outside the reference box
 }
 
 TEST(ParetoFront, RefusesAReferencePointOfTheWrongSize) {
