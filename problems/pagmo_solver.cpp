@@ -10,6 +10,7 @@
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <pagmo/problems/zdt.hpp>
 #include <pagmo/utils/hypervolume.hpp>
 
 namespace truckopt {
@@ -67,9 +68,11 @@ double hypervolume(const std::vector<std::vector<double>>& f, const std::vector<
 
 namespace {
 
-// Every evaluation in the order asked, and the front of the generations finished so far.
+// Every evaluation in the order asked, its non-dominated set kept as it grows, and the
+// front's hypervolume after each generation.
 struct Archive {
   std::vector<std::vector<double>> x, f;
+  std::vector<std::size_t> front;  // indices into x, f
   std::vector<double> hypervolume;
   std::vector<double> reference;
   std::size_t population = 0;
@@ -78,10 +81,17 @@ struct Archive {
   void add(const std::vector<double>& xi, const std::vector<double>& fi) {
     x.push_back(xi);
     f.push_back(fi);
+    bool dominated = false;
+    for (std::size_t i : front) dominated = dominated || dominates(f[i], fi) || f[i] == fi;
+    if (!dominated) {
+      front.erase(std::remove_if(front.begin(), front.end(), [&](std::size_t i) { return dominates(fi, f[i]); }),
+                  front.end());
+      front.push_back(f.size() - 1);
+    }
     if (f.size() % population) return;
-    std::vector<std::vector<double>> front;
-    for (std::size_t i : non_dominated(f)) front.push_back(f[i]);
-    hypervolume.push_back(truckopt::hypervolume(front, reference));
+    std::vector<std::vector<double>> points;
+    for (std::size_t i : front) points.push_back(f[i]);
+    hypervolume.push_back(truckopt::hypervolume(points, reference));
     if (progress) progress(static_cast<unsigned>(hypervolume.size() - 1), hypervolume.back(), static_cast<long>(f.size()));
   }
 };
@@ -133,7 +143,10 @@ pagmo::algorithm make_algorithm(const MultiObjectiveOptions& o, std::size_t dime
   const double mutation = 1.0 / static_cast<double>(dimension);  // Deb's 1/n per variable
   switch (o.algorithm) {
     case MultiObjectiveAlgorithm::nsga2: {
-      pagmo::nsga2 a(o.generations, 0.95, 10., mutation, 50., o.seed);
+      // Mutation's distribution index 10, not pagmo's 50: with 50 the steps are so small
+      // that on ZDT2 (a concave front) the population collapsed onto its end (f1 = 0) in
+      // two seeds of three; with 10 all reached 98 % of the true hypervolume.
+      pagmo::nsga2 a(o.generations, 0.95, 10., mutation, 10., o.seed);
       a.set_bfe(pagmo::bfe(Batch{}));
       return pagmo::algorithm(a);
     }
@@ -146,14 +159,36 @@ pagmo::algorithm make_algorithm(const MultiObjectiveOptions& o, std::size_t dime
     }
     case MultiObjectiveAlgorithm::moead: {
       const unsigned neighbours = std::max(2u, std::min(20u, o.population - 1));
+      // Differential evolution's crossover rate 0.5, not pagmo's 1.0: with 1.0 it reached
+      // only 40-90 % of ZDT1-3's true hypervolume in 200 generations, with 0.5 96-99 %.
       return pagmo::algorithm(pagmo::moead(o.generations, nobj == 2 ? "grid" : "low discrepancy",
-                                           "tchebycheff", neighbours, 1.0, 0.5, 20., 0.9, 2, true, o.seed));
+                                           "tchebycheff", neighbours, 0.5, 0.5, 20., 0.9, 2, true, o.seed));
     }
   }
   throw std::invalid_argument("unknown multi-objective algorithm");
 }
 
 }  // namespace
+
+namespace {
+
+class Zdt : public Problem {
+ public:
+  Zdt(unsigned id, unsigned dimension) : zdt_(id, dimension) {}
+  std::vector<double> fitness(const std::vector<double>& x) const override { return zdt_.fitness(x); }
+  std::pair<std::vector<double>, std::vector<double>> get_bounds() const override { return zdt_.get_bounds(); }
+  std::size_t get_nobj() const override { return 2; }
+
+ private:
+  pagmo::zdt zdt_;
+};
+
+}  // namespace
+
+std::unique_ptr<Problem> zdt_problem(unsigned id, unsigned dimension) {
+  if (id == 5 || id < 1 || id > 6) throw std::invalid_argument("zdt: problems 1-4 and 6 (5 is binary)");
+  return std::make_unique<Zdt>(id, dimension);
+}
 
 ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& o,
                          const std::vector<double>& reference, const GenerationFinished& progress) {
@@ -172,7 +207,8 @@ ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& o,
   make_algorithm(o, problem.get_bounds().first.size(), problem.get_nobj()).evolve(pop);
 
   ParetoFront front;
-  for (std::size_t i : non_dominated(archive.f)) {
+  std::sort(archive.front.begin(), archive.front.end());  // in the order found
+  for (std::size_t i : archive.front) {
     front.x.push_back(archive.x[i]);
     front.f.push_back(archive.f[i]);
   }

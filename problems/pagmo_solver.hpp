@@ -18,6 +18,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ using GenerationFinished = std::function<void(unsigned generation, double hyperv
 // the front in every objective: points not better than it in all enclose no volume).
 ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& options,
                          const std::vector<double>& reference, const GenerationFinished& progress = {});
+
+// pagmo's ZDT test problem `id` (1-4 and 6; 5 is binary) with `dimension` variables, as
+// one of our problems: for checking the machinery against a known front.
+std::unique_ptr<Problem> zdt_problem(unsigned id, unsigned dimension);
 
 // The non-dominated subset of `f` (indices, in order; duplicates keep the first).
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f);

@@ -8,12 +8,9 @@ exe=${TRUCKOPT_EXE:-./build/bin/truckopt}
 profiles=${TRUCKOPT_PROFILES:-../shared/data/profiles}
 out=results/contact-geometry
 mkdir -p "$out"
+. scripts/study_lib.sh
 run() {  # name, then truckopt contact options
-  local name=$1; shift
-  rm -rf "$out/$name.tmp"
-  "$exe" contact "$@" --out "$out/$name.tmp"
-  rm -f "$out/$name.tmp/plots.gp"
-  rm -rf "$out/$name" && mv "$out/$name.tmp" "$out/$name"
+  fresh "$1" "$exe" contact "${@:2}"
 }
 # The Manchester benchmark pair with its own (already canted) rail, so no cant is added.
 run manchester-s1002-uic60-v3 --wheel "$profiles/MBench_S1002_v3.prw" \

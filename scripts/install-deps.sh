@@ -12,6 +12,7 @@ packages=(
   libnlopt-cxx-dev       # problems/: NLopt
   coinor-libipopt-dev    # problems/: Ipopt
   libpagmo-dev           # problems/: multi-objective (NSGA-II, MOEA/D, NSPSO)
+  libopenmpi-dev openmpi-bin  # problems/: evaluation across machines (mpirun)
   libgtest-dev           # tests/
   libbenchmark-dev       # bench/ (opt-in: -DTRUCKOPT_BUILD_BENCH=ON)
   gnuplot-nox            # design/: figures

@@ -18,8 +18,8 @@ marked:
   - {name: conventional truck, base: baseline}
 pareto:
   algorithm: nsga2
-  population: 32
-  generations: 30
+  population: 40
+  generations: 40
   seed: 1
   reference: {critical_speed: "20 m/s", wear_work: 3.0}
 threads: 2

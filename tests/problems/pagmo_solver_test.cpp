@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace truckopt {
 namespace {
@@ -121,6 +122,41 @@ TEST(ParetoFront, NonDominatedAndHypervolume) {
   // Staircase of (1,3), (2,2), (3,1) up to (4,4): 3 + 2 + 1.
   EXPECT_DOUBLE_EQ(hypervolume({{1, 3}, {2, 2}, {3, 1}}, {4, 4}), 6.0);
   EXPECT_DOUBLE_EQ(hypervolume({{5, 1}}, {4, 4}), 0.0);  // outside the reference box
+}
+
+// pagmo's own ZDT1-3 (30 variables) through the same machinery, against the hypervolume
+// of each true front sampled finely: f1 in [0, 1], g = 1.
+double true_zdt_hypervolume(unsigned id, const std::vector<double>& reference) {
+  std::vector<std::vector<double>> front;
+  for (int i = 0; i <= 20000; ++i) {
+    const double f1 = i / 20000.0;
+    const double f2 = id == 1 ? 1 - std::sqrt(f1) : id == 2 ? 1 - f1 * f1
+                                                        : 1 - std::sqrt(f1) - f1 * std::sin(10 * M_PI * f1);
+    front.push_back({f1, f2});
+  }
+  std::vector<std::vector<double>> nd;
+  for (std::size_t i : non_dominated(front)) nd.push_back(front[i]);
+  return hypervolume(nd, reference);
+}
+
+TEST(ParetoFront, PagmosZdtProblemsReach95PercentOfTheTrueHypervolume) {
+  for (MultiObjectiveAlgorithm a :
+       {MultiObjectiveAlgorithm::nsga2, MultiObjectiveAlgorithm::moead, MultiObjectiveAlgorithm::nspso}) {
+    for (unsigned id : {1u, 2u, 3u}) {
+      const auto p = zdt_problem(id, 30);
+      MultiObjectiveOptions o;
+      o.algorithm = a;
+      o.population = 60;
+      o.generations = 200;
+      const std::vector<double> ref{1.1, 1.1};
+      const ParetoFront f = pareto_front(*p, o, ref);
+      const double truth = true_zdt_hypervolume(id, ref);
+      EXPECT_GT(f.hypervolume.back(), 0.95 * truth) << to_string(a) << " ZDT" << id;
+      EXPECT_LE(f.hypervolume.back(), truth * (1 + 1e-6)) << to_string(a) << " ZDT" << id;
+      std::cout << to_string(a) << " ZDT" << id << ": " << f.hypervolume.back() / truth << " of the true hypervolume\n";
+    }
+  }
+  EXPECT_NEAR(true_zdt_hypervolume(1, {1.1, 1.1}), kTrueHypervolume, 1e-4);  // the sampling
 }
 
 TEST(ParetoFront, RefusesAReferencePointOfTheWrongSize) {
