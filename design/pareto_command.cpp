@@ -90,21 +90,29 @@ std::string plot_script(const Study& s) {
   };
   const std::size_t nv = s.setup->space.size();
   const std::size_t cx = nv + 1, cy = nv + 2;  // gnuplot columns of the first two objectives
-  return fmt::format(R"(set terminal pngcairo size 900,600
+  // Left: the front among the base design and the compared cars; right: the front alone,
+  // whose spread may be small beside them.
+  return fmt::format(R"(set terminal pngcairo size 1300,560 noenhanced
 set datafile separator ','
 set grid
-set key outside right
 set output 'front.png.part'
-set title "{}"
-set xlabel '{}'
-set ylabel '{}'
-plot 'front.csv' every ::1 using {}:{} with linespoints pt 7 ps 1 lw 1 title 'non-dominated designs', \
-     'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 title 'knee and extremes', \
-     '' every ::1 using 2:3:1 with labels offset 2,1 notitle, \
+set multiplot layout 1,2 title "{0}"
+set xlabel '{1}'
+set ylabel '{2}'
+set key top right
+plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-dominated designs', \
      'baseline.csv' every ::1 using 1:2 with points pt 5 ps 1.8 lc rgb 'red' title 'base design', \
      'marked.csv' every ::1 using 2:3 with points pt 9 ps 2 lc rgb 'black' title 'compared cars', \
      '' every ::1 using 2:3:1 with labels offset 0,-1.5 notitle
+set title 'the front'
+set key bottom right
+set offsets graph 0.08, graph 0.08, graph 0.1, graph 0.05
+plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
+     'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes', \
+     '' every ::1 using 2:3:1 with labels offset 0,1.5 notitle
+unset multiplot
 unset output
+set terminal pngcairo size 900,540 noenhanced
 set output 'hypervolume.png.part'
 set title 'hypervolume of the front against the reference point'
 set xlabel 'generation'
