@@ -24,6 +24,7 @@ add_custom_target(truckopt_git_revision
   COMMENT "Recording the git revision")
 
 add_library(truckopt_design
+  calibrate_command.cpp
   config.cpp
   contact_command.cpp
   evaluation_db.cpp
@@ -36,6 +37,8 @@ add_library(truckopt_design
   run_directory.cpp
   simulate_command.cpp
   stability_command.cpp
+  synth_command.cpp
+  trace_io.cpp
   units.cpp
   ${TRUCKOPT_CATALOG_CPP}
   ${TRUCKOPT_REVISION_CPP}

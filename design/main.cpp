@@ -9,6 +9,7 @@
 #include "catalog.hpp"
 #include "contact_command.hpp"
 #include "mpi_evaluation.hpp"
+#include "calibrate_command.hpp"
 #include "optimize_command.hpp"
 #include "pareto_command.hpp"
 #include "stability_command.hpp"
@@ -16,6 +17,7 @@
 #include "run_directory.hpp"
 #include "report.hpp"
 #include "simulate_command.hpp"
+#include "synth_command.hpp"
 
 int main(int argc, char** argv) {
   const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
@@ -63,22 +65,33 @@ int main(int argc, char** argv) {
   stability->add_option("--out", st.out, "output folder (default: a new folder under runs/)");
   stability->add_flag("--no-figures", st.no_figures, "skip the gnuplot figures");
 
-  truckopt::OptimizeArgs op;
-  CLI::App* optimize = app.add_subcommand("optimize", "Search a truck design over a scenario set");
-  optimize->add_option("study", op.study, "study YAML")->required();
-  optimize->add_option("--set", op.overrides, "override a key of the study")->take_all();
-  optimize->add_option("--out", op.out, "output folder (default: a new folder under runs/)");
-  optimize->add_flag("--resume", op.resume, "answer finished evaluations from the folder's evaluations.db");
-  optimize->add_flag("--no-figures", op.no_figures, "skip the gnuplot figures");
+  // optimize, pareto and calibrate: a study YAML and the same options.
+  auto study_command = [&app](const char* name, const char* what, truckopt::StudyArgs& a, bool resumable) {
+    CLI::App* c = app.add_subcommand(name, what);
+    c->add_option("study", a.study, "study YAML")->required();
+    c->add_option("--set", a.overrides, "override a key of the study")->take_all();
+    c->add_option("--out", a.out, "output folder (default: a new folder under runs/)");
+    if (resumable) c->add_flag("--resume", a.resume, "answer finished evaluations from the folder's evaluations.db");
+    c->add_flag("--no-figures", a.no_figures, "skip the gnuplot figures");
+    return c;
+  };
+  truckopt::StudyArgs op, pa, ca;
+  CLI::App* optimize = study_command("optimize", "Search a truck design over a scenario set", op, true);
+  CLI::App* pareto = study_command(
+      "pareto", "The front of a trade-off (critical speed against curving) over a design space", pa, true);
+  CLI::App* calibrate =
+      study_command("calibrate", "Fit friction (or any) parameters to reference traces with Ceres", ca, false);
 
-  truckopt::ParetoArgs pa;
-  CLI::App* pareto = app.add_subcommand(
-      "pareto", "The front of a trade-off (critical speed against curving) over a design space");
-  pareto->add_option("study", pa.study, "study YAML")->required();
-  pareto->add_option("--set", pa.overrides, "override a key of the study")->take_all();
-  pareto->add_option("--out", pa.out, "output folder (default: a new folder under runs/)");
-  pareto->add_flag("--resume", pa.resume, "answer finished evaluations from the folder's evaluations.db");
-  pareto->add_flag("--no-figures", pa.no_figures, "skip the gnuplot figures");
+  truckopt::SynthArgs sy;
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Reference traces from the model itself, with seeded noise (for testing calibration)");
+  synth->add_option("file", sy.file, "case YAML (default: the embedded baseline)");
+  synth->add_option("--set", sy.overrides, "override a key of the case")->take_all();
+  synth->add_option("--channels", sy.channels, "output channels, e.g. ws1_aoa truck1_warp")->required()->delimiter(',');
+  synth->add_option("--noise", sy.noise, "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)");
+  synth->add_option("--seed", sy.seed, "random seed (default 1)");
+  synth->add_option("--every", sy.every, "sample interval, s (default 0.01)");
+  synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
   CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
   std::string entry;
@@ -106,5 +119,7 @@ int main(int argc, char** argv) {
   if (*stability) return truckopt::run_stability(st);
   if (*optimize) return truckopt::run_optimize(op);
   if (*pareto) return truckopt::run_pareto(pa);
+  if (*synth) return truckopt::run_synth(sy);
+  if (*calibrate) return truckopt::run_calibrate(ca);
   return truckopt::run_simulate(sim);
 }

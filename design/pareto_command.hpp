@@ -3,18 +3,11 @@
 // under mpirun the evaluations spread over all ranks.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "study_args.hpp"
 
 namespace truckopt {
 
-struct ParetoArgs {
-  std::string study;                   // study YAML
-  std::vector<std::string> overrides;  // key=value on the study
-  std::string out;
-  bool resume = false;
-  bool no_figures = false;
-};
+using ParetoArgs = StudyArgs;
 
 // Exit code: 0 ok, 2 bad input. Under MPI, ranks other than 0 serve evaluations and
 // write nothing.

@@ -8,34 +8,19 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "channels.hpp"
+
 namespace truckopt {
 
 std::string timeseries_csv(const SimulationResult& r) {
   std::string out = "time_s,distance_m";
-  for (int k = 1; k <= kWheelsetCount; ++k)
-    out += fmt::format(
-        ",ws{0}_lateral_m,ws{0}_aoa_rad,ws{0}_flange_force_left_N,ws{0}_flange_force_right_N,"
-        "ws{0}_lv_left,ws{0}_lv_right,ws{0}_wear_number_N,ws{0}_lateral_accel_mps2,"
-        "ws{0}_normal_left_N,ws{0}_normal_right_N,ws{0}_rail_left_m,ws{0}_rail_right_m",
-        k);
-  for (int j = 1; j <= kTruckCount; ++j)
-    out += fmt::format(",truck{0}_lateral_m,truck{0}_yaw_rad,truck{0}_warp_rad,"
-                       "truck{0}_lateral_accel_mps2",
-                       j);
-  out += ",carbody_lateral_m,carbody_roll_rad,carbody_yaw_rad,carbody_lateral_accel_mps2\n";
+  for (const Channel& c : channels()) out += "," + c.column();
+  out += "\n";
   fmt::memory_buffer b;
   for (const Observation& o : r.samples) {
     fmt::format_to(std::back_inserter(b), "{:.6f},{:.6f}", o.time, o.distance);
-    for (const WheelsetObservation& w : o.wheelset)
-      fmt::format_to(std::back_inserter(b), ",{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}",
-                     w.lateral, w.angle_of_attack, w.left.flange_force, w.right.flange_force,
-                     w.left.l_over_v, w.right.l_over_v, w.wear_number, w.lateral_accel,
-                     w.left.normal_force, w.right.normal_force, w.rail_left, w.rail_right);
-    for (const TruckObservation& t : o.truck)
-      fmt::format_to(std::back_inserter(b), ",{:.6e},{:.6e},{:.6e},{:.6e}", t.lateral, t.yaw,
-                     t.warp, t.lateral_accel);
-    fmt::format_to(std::back_inserter(b), ",{:.6e},{:.6e},{:.6e},{:.6e}\n", o.carbody.lateral,
-                   o.carbody.roll, o.carbody.yaw, o.carbody.lateral_accel);
+    for (const Channel& c : channels()) fmt::format_to(std::back_inserter(b), ",{:.6e}", c.value(o));
+    b.push_back('\n');
   }
   out.append(b.data(), b.size());
   return out;

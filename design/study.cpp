@@ -9,6 +9,12 @@
 
 namespace truckopt {
 
+YAML::Node load_case_document(const std::string& name) {
+  for (const CatalogEntry& e : catalog())
+    if (name == e.name) return parse_yaml(catalog_yaml(name), name);
+  return load_yaml_file(name);
+}
+
 std::string column_name(TradeoffObjective o) {
   switch (o) {
     case TradeoffObjective::critical_speed: return "critical_speed_m_s";
@@ -19,13 +25,6 @@ std::string column_name(TradeoffObjective o) {
 }
 
 namespace {
-
-// A case document: a catalog entry by name, or a YAML file.
-YAML::Node load_case_document(const std::string& name) {
-  for (const CatalogEntry& e : catalog())
-    if (name == e.name) return parse_yaml(catalog_yaml(name), name);
-  return load_yaml_file(name);
-}
 
 // objectives: [critical_speed, wear_work, ...], aggregate:, pareto: {algorithm, population,
 // generations, seed, penalty, reference: {objective: value}}.
@@ -84,6 +83,57 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
 
 }  // namespace
 
+DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale) {
+  DesignVariable dv;
+  dv.path = v.text("path");
+  try {
+    dv.member = vehicle_parameter(dv.path);
+  } catch (const ConfigError& e) {
+    v.fail("path", v.raw("path"), e.what());
+  }
+  const Dimension d = vehicle_parameter_dimension(dv.path);
+  dv.name = v.text_or("name", dv.path);
+  dv.lower = v.quantity("lower", d, Bound::any);
+  dv.upper = v.quantity("upper", d, Bound::any);
+  const std::string scale = v.text_or("scale", default_scale);
+  if (scale != "linear" && scale != "log") v.fail("scale", v.raw("scale"), "expected linear or log");
+  dv.log_scale = scale == "log";
+  VehicleParams copy = base;
+  dv.baseline = dv.member(copy);
+  std::string why;
+  if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
+  return dv;
+}
+
+CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
+                                  const std::string& path, std::vector<std::string>& sets) {
+  if (sc.has("set")) {
+    const YAML::Node set = sc.raw("set");
+    if (!set.IsMap()) sc.fail("set", set, "expected a mapping of case keys to values");
+    for (const auto& kv : set) sets.push_back(kv.first.as<std::string>() + "=" + kv.second.as<std::string>());
+  }
+  // A scenario may take its track, speed and contact (new or worn profiles) from another
+  // case; the car is always the study's.
+  YAML::Node doc = YAML::Clone(base);
+  std::string source = base_source;
+  if (sc.has("base")) {
+    source = sc.text("base");
+    doc = load_case_document(source);
+  }
+  for (const std::string& o : sets) apply_override(doc, o, path);
+  return read_case(doc, source);
+}
+
+Scenario make_scenario(const std::string& name, const CurveEntryCase& c) {
+  Scenario x;
+  x.name = name;
+  x.track = c.track;
+  x.run = c.run;
+  x.simulation = c.simulation;
+  x.contact = std::make_shared<const ContactTable>(c.contact_table, c.contact.flange_contact_angle);
+  return x;
+}
+
 Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind) {
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);
@@ -101,26 +151,8 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     root.fail("design", design, "expected a list of design variables");
   for (std::size_t i = 0; i < design.size(); ++i) {
     Section v(design[i], "design[" + std::to_string(i) + "]", path);
-    DesignVariable dv;
-    dv.path = v.text("path");
-    try {
-      dv.member = vehicle_parameter(dv.path);
-    } catch (const ConfigError& e) {
-      v.fail("path", v.raw("path"), e.what());
-    }
-    const Dimension d = vehicle_parameter_dimension(dv.path);
-    dv.name = v.text_or("name", dv.path);
-    dv.lower = v.quantity("lower", d, Bound::any);
-    dv.upper = v.quantity("upper", d, Bound::any);
-    const std::string scale = v.text_or("scale", "linear");
-    if (scale != "linear" && scale != "log") v.fail("scale", v.raw("scale"), "expected linear or log");
-    dv.log_scale = scale == "log";
-    VehicleParams copy = base_case.vehicle;
-    dv.baseline = dv.member(copy);
-    std::string why;
-    if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
+    vars.push_back(read_design_variable(v, base_case.vehicle, "linear"));
     v.finish();
-    vars.push_back(dv);
   }
 
   std::vector<Scenario> scenarios;
@@ -129,29 +161,10 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section sc(list[i], "scenarios[" + std::to_string(i) + "]", path);
     std::vector<std::string> sets;
-    if (sc.has("set")) {
-      const YAML::Node set = sc.raw("set");
-      if (!set.IsMap()) sc.fail("set", set, "expected a mapping of case keys to values");
-      for (const auto& kv : set) sets.push_back(kv.first.as<std::string>() + "=" + kv.second.as<std::string>());
-    }
-    // A scenario may take its track, speed and contact (new or worn profiles) from another
-    // case; the car is always the study's design.
-    YAML::Node doc = YAML::Clone(s.base);
-    std::string source = s.base_source;
-    if (sc.has("base")) {
-      source = sc.text("base");
-      doc = load_case_document(source);
-    }
-    for (const std::string& o : sets) apply_override(doc, o, path);
-    const CurveEntryCase c = read_case(doc, source);
-    Scenario x;
-    x.name = sc.text_or("name", "scenario " + std::to_string(i + 1));
+    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets);
+    Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
     x.weight = sc.quantity_or("weight", dim::none, Bound::non_negative, 1.0);
     sc.finish();
-    x.track = c.track;
-    x.run = c.run;
-    x.simulation = c.simulation;
-    x.contact = std::make_shared<const ContactTable>(c.contact_table, c.contact.flange_contact_angle);
     scenarios.push_back(x);
     s.scenario_overrides.push_back({x.name, sets});
   }
@@ -224,9 +237,14 @@ int serve_study(const std::string& path, const std::vector<std::string>& overrid
 }
 
 std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment) {
-  YAML::Node doc = YAML::Clone(s.base);
-  for (const std::string& o : s.scenario_overrides.front().second) apply_override(doc, o, "study");
-  const auto& vars = s.setup->space.variables();
+  return case_yaml(s.base, s.scenario_overrides.front().second, s.setup->space, values, comment);
+}
+
+std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
+                      const std::vector<double>& values, const std::string& comment) {
+  YAML::Node doc = YAML::Clone(base);
+  for (const std::string& o : overrides) apply_override(doc, o, "study");
+  const auto& vars = space.variables();
   for (std::size_t i = 0; i < vars.size(); ++i)
     apply_override(doc, vars[i].path + "=" + fmt::format("{:.17g}", values[i]), "study");
   YAML::Emitter e;

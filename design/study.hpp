@@ -9,9 +9,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "config.hpp"
 #include "curving_problem.hpp"
 #include "nlopt_solver.hpp"
 #include "pagmo_solver.hpp"
+#include "yaml_section.hpp"
 
 namespace truckopt {
 
@@ -33,6 +35,20 @@ struct Study {
   // Cars to mark beside the front (e.g. the conventional truck), from other cases.
   std::vector<std::pair<std::string, VehicleParams>> marked;
 };
+
+// The pieces every study format shares (optimize, pareto, calibrate):
+// A case document: a catalog entry by name, or a YAML file.
+YAML::Node load_case_document(const std::string& name);
+// A design variable {name, path, lower, upper, scale} on `base`'s vehicle.
+DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale);
+// A scenario's case: `base` (or the scenario's own `base:` case) with its `set:` overrides,
+// which are also returned in `sets`.
+CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
+                                  const std::string& path, std::vector<std::string>& sets);
+Scenario make_scenario(const std::string& name, const CurveEntryCase& c);
+// `base` with `overrides` and `values` set on `space`'s variables, as case YAML.
+std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
+                      const std::vector<double>& values, const std::string& comment);
 
 // Throws ConfigError naming file, line and key.
 Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind);

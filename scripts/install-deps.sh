@@ -12,10 +12,12 @@ packages=(
   libnlopt-cxx-dev       # problems/: NLopt
   coinor-libipopt-dev    # problems/: Ipopt
   libpagmo-dev           # problems/: multi-objective (NSGA-II, MOEA/D, NSPSO)
+  libceres-dev           # problems/: calibration (Ceres Solver)
   libopenmpi-dev openmpi-bin  # problems/: evaluation across machines (mpirun)
   libgtest-dev           # tests/
   libbenchmark-dev       # bench/ (opt-in: -DTRUCKOPT_BUILD_BENCH=ON)
   gnuplot-nox            # design/: figures
+  jq                     # scripts/: reading summary.json in the study scripts
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,84 @@
+// Calibration (problems/calibration.cpp) against a known answer: traces simulated with the
+// Coulomb truck of Table 2, 2 % noise added, and the breakouts fitted from 50 % off.
+#include "calibration.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "config.hpp"
+#include "support/cases.hpp"
+
+namespace truckopt {
+namespace {
+
+DesignVariable breakout(const std::string& name, const std::string& path, double lower, double upper,
+                        const VehicleParams& car) {
+  DesignVariable v;
+  v.name = name;
+  v.path = path;
+  v.member = vehicle_parameter(path);
+  v.lower = lower;
+  v.upper = upper;
+  v.log_scale = true;
+  VehicleParams copy = car;
+  v.baseline = v.member(copy);
+  return v;
+}
+
+// The whole curve entry: 0.2 s of tangent, the spiral to 3.2 s, the curve to 6 s.
+CalibrationTarget noisy_target(const CurveEntryCase& c, double noise, unsigned seed) {
+  CalibrationTarget t;
+  t.scenario.name = "spiral entry";
+  t.scenario.track = c.track;
+  t.scenario.run = c.run;
+  t.scenario.simulation = c.simulation;
+  t.scenario.contact = std::make_shared<const ContactTable>(c.contact_table, c.contact.flange_contact_angle);
+  for (int i = 0; i <= 600; ++i) t.abscissa.push_back(0.01 * i);
+  for (const char* name : {"ws1_aoa", "ws1_lateral", "truck1_warp", "truck1_yaw"}) t.channels.push_back(find_channel(name));
+  t.values = simulated_channels(c.vehicle, t);
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  for (auto& v : t.values) {
+    double ss = 0.0;
+    for (double x : v) ss += x * x;
+    const double sigma = noise * std::sqrt(ss / v.size());
+    for (double& x : v) x += sigma * z(random);
+    t.sigma.push_back(sigma);
+  }
+  return t;
+}
+
+TEST(Calibration, RecoversTheWarpBreakoutAndReportsTheUnslippedWedgeUndetermined) {
+  const CurveEntryCase c = testing::catalog_case("coulomb", {});
+  const std::vector<CalibrationTarget> targets{noisy_target(c, 0.02, 7)};
+  // Bounds a factor 4 either way of Table 2's values, as an engineer would bracket them.
+  const DesignSpace space({breakout("T_W0", "vehicle.secondary.warp_breakout", 1600, 25000, c.vehicle),
+                           breakout("F_Y0", "vehicle.secondary.lateral_breakout", 4000, 65000, c.vehicle)});
+  const double true_tw = space.variables()[0].baseline, true_fy = space.variables()[1].baseline;
+  CalibrationOptions o;
+  o.max_iterations = 20;
+  const CalibrationResult r = calibrate(c.vehicle, space, targets, {1.5 * true_tw, 1.5 * true_fy}, o);
+  ASSERT_EQ(r.parameters.size(), 2u);
+  const FittedParameter& tw = r.parameters[0];
+  ASSERT_TRUE(tw.determined) << tw.why_undetermined;
+  EXPECT_LT(*tw.lower95, true_tw);
+  EXPECT_GT(*tw.upper95, true_tw);
+  EXPECT_LT((*tw.upper95 - *tw.lower95) / 2, 0.10 * tw.fitted);  // narrower than +-10 %
+  // The lateral wedges never reach their breakout in a balanced curve: no false precision.
+  const FittedParameter& fy = r.parameters[1];
+  EXPECT_FALSE(fy.determined);
+  EXPECT_FALSE(fy.standard_error.has_value());
+  EXPECT_FALSE(fy.lower95.has_value());
+  EXPECT_TRUE(std::isnan(r.correlation[0][1]));
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings.front().find("F_Y0"), std::string::npos);
+  // The noise was 2 % of each channel's RMS and sigma said so: the residuals' variance is
+  // about one at the fit.
+  EXPECT_NEAR(r.residual_variance, 1.0, 0.2);
+  EXPECT_LT(r.final_cost, r.initial_cost);
+}
+
+}  // namespace
+}  // namespace truckopt
