@@ -1,0 +1,20 @@
+# Calibration of the four friction breakouts of the Coulomb truck (design/catalog/coulomb.yaml,
+# thesis Table 2) to synthetic traces of its own curve entry: the 150 ft spiral into the
+# 2.5 degree curve at 50 ft/s, 6 s, five channels sampled every 10 ms with Gaussian noise of
+# 2 % of each channel's RMS (seed 1; synthetic/traces.csv, made by
+# `truckopt synth design/catalog/coulomb.yaml --channels ... --noise 0.02 --seed 1`).
+# Every start is 50 % off the truth (Table 2), alternately high and low; the bounds
+# bracket Table 2's values by a factor 4 either way; `truth` (Table 2) is only reported. Regenerate with
+# scripts/calibration_study.sh.
+name: Coulomb truck friction breakouts from a curve entry
+base: coulomb
+parameters:
+  - {name: F_Y0, path: vehicle.secondary.lateral_breakout, lower: "917 lbf", upper: "14676 lbf", start: "5503.5 lbf", truth: "3669 lbf"}
+  - {name: F_Z0, path: vehicle.secondary.vertical_breakout, lower: "875 lbf", upper: "14000 lbf", start: "1750 lbf", truth: "3500 lbf"}
+  - {name: T_W0, path: vehicle.secondary.warp_breakout, lower: "1172 lbf*ft", upper: "18748 lbf*ft", start: "7030.5 lbf*ft", truth: "4687 lbf*ft"}
+  - {name: T_CP0, path: vehicle.secondary.centreplate_breakout, lower: "151.5 lbf*ft", upper: "2424 lbf*ft", start: "303 lbf*ft", truth: "606 lbf*ft"}
+scenarios:
+  - name: 2.5 degree curve entry at 50 ft/s
+    trace: synthetic/traces.csv
+fit: {loss: huber, loss_scale: 3, max_iterations: 40}
+threads: 1
