@@ -114,7 +114,7 @@ std::string fit_csv(const CalibrationTarget& t, const std::vector<std::vector<do
                     const std::vector<std::vector<double>>& fitted) {
   std::string out = t.by_distance ? "distance_m" : "time_s";
   for (const Channel* c : t.channels)
-    out += fmt::format(",{0}_reference_{1},{0}_initial_{1},{0}_fitted_{1}", c->name, c->unit.empty() ? "1" : c->unit == "m/s^2" ? "mps2" : c->unit);
+    out += "," + c->column("reference") + "," + c->column("initial") + "," + c->column("fitted");
   out += "\n";
   for (std::size_t i = 0; i < t.abscissa.size(); ++i) {
     out += fmt::format("{:.6f}", t.abscissa[i]);

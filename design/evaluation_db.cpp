@@ -1,5 +1,6 @@
 #include "evaluation_db.hpp"
 
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,6 +76,12 @@ void EvaluationDatabase::record(const EvaluationRecord& r) {
 std::size_t EvaluationDatabase::size() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return known_.size();
+}
+
+std::shared_ptr<EvaluationDatabase> open_evaluations(const std::string& folder, bool resume) {
+  const std::string path = folder + "/evaluations.db";
+  if (!resume) std::filesystem::remove(path);
+  return std::make_shared<EvaluationDatabase>(path);
 }
 
 }  // namespace truckopt

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -33,5 +34,8 @@ class EvaluationDatabase : public EvaluationStore {
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<double>> known_;
 };
+
+// A run folder's evaluations.db: kept with `resume`, else started afresh.
+std::shared_ptr<EvaluationDatabase> open_evaluations(const std::string& folder, bool resume);
 
 }  // namespace truckopt

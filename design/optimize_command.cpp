@@ -1,7 +1,6 @@
 #include "optimize_command.hpp"
 
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <mutex>
 
@@ -114,9 +113,7 @@ int run_optimize(const OptimizeArgs& a) {
     const CurvingProblem problem(s.setup, s.constrained);
     const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "optimize");
-    const std::string db_path = dir.file("evaluations.db");
-    if (!a.resume) std::filesystem::remove(db_path);
-    auto db = std::make_shared<EvaluationDatabase>(db_path);
+    const auto db = open_evaluations(dir.path(), a.resume);
     CachedProblem cached(spread, db);
     const Progress progress(cached);
     const std::vector<double> x0 = s.setup->space.baseline_unit();

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <numeric>
@@ -60,6 +59,16 @@ nlohmann::json design_json(const Study& s, const std::vector<double>& unit, cons
   return {{"design", values}, {"objectives", objectives_json(s, f)}};
 }
 
+// Named points (base design, compared cars, knee, extremes) in the first two objectives,
+// for the front plot.
+std::string points_header(const Study& s) {
+  return "design," + column_name(s.setup->objectives[0]) + "," + column_name(s.setup->objectives[1]) + "\n";
+}
+std::string point_row(const Study& s, const std::string& name, const std::vector<double>& f) {
+  return fmt::format("{},{:.10g},{:.10g}\n", name, reported(s.setup->objectives[0], f[0]),
+                     reported(s.setup->objectives[1], f[1]));
+}
+
 std::string front_csv(const Study& s, const ParetoFront& front) {
   std::string out;
   for (const DesignVariable& v : s.setup->space.variables()) out += v.name + ",";
@@ -101,7 +110,7 @@ set xlabel '{1}'
 set ylabel '{2}'
 set key top right
 plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-dominated designs', \
-     'baseline.csv' every ::1 using 1:2 with points pt 5 ps 1.8 lc rgb 'red' title 'base design', \
+     'baseline.csv' every ::1 using 2:3 with points pt 5 ps 1.8 lc rgb 'red' title 'base design', \
      'marked.csv' every ::1 using 2:3 with points pt 9 ps 2 lc rgb 'black' title 'compared cars', \
      '' every ::1 using 2:3:1 with labels offset 0,-1.5 notitle
 set title 'the front'
@@ -140,20 +149,17 @@ int run_pareto(const ParetoArgs& a) {
     const CurvingProblem problem(s.setup, s.constrained);
     const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "pareto");
-    const std::string db_path = dir.file("evaluations.db");
-    if (!a.resume) std::filesystem::remove(db_path);
-    auto db = std::make_shared<EvaluationDatabase>(db_path);
+    const auto db = open_evaluations(dir.path(), a.resume);
     CachedProblem cached(spread, db);
     const std::vector<double> baseline = cached.fitness(s.setup->space.baseline_unit());
 
     nlohmann::json marked = nlohmann::json::array();
-    std::string marked_csv = "design," + column_name(s.setup->objectives[0]) + "," + column_name(s.setup->objectives[1]) + "\n";
+    std::string marked_csv = points_header(s);
     for (const auto& [name, car] : s.marked) {
       std::string details;
       const std::vector<double> f = problem.vehicle_fitness(car, details);
       marked.push_back({{"name", name}, {"objectives", objectives_json(s, f)}, {"details", details}});
-      marked_csv += fmt::format("{},{:.10g},{:.10g}\n", name, reported(s.setup->objectives[0], f[0]),
-                                reported(s.setup->objectives[1], f[1]));
+      marked_csv += point_row(s, name, f);
     }
 
     std::string generations = "generation,evaluations,hypervolume\n";
@@ -184,9 +190,7 @@ int run_pareto(const ParetoArgs& a) {
     j["knee"] = design_json(s, front.x[kn], front.f[kn]);
     dir.write("knee.yaml", design_yaml(s, s.setup->space.values(front.x[kn]),
                                        "The knee of the front of study '" + s.name + "' on its first scenario."));
-    std::string named = "design," + column_name(s.setup->objectives[0]) + "," + column_name(s.setup->objectives[1]) + "\n";
-    named += fmt::format("knee,{:.10g},{:.10g}\n", reported(s.setup->objectives[0], front.f[kn][0]),
-                         reported(s.setup->objectives[1], front.f[kn][1]));
+    std::string named = points_header(s) + point_row(s, "knee", front.f[kn]);
     nlohmann::json extremes = nlohmann::json::object();
     for (std::size_t k = 0; k < s.setup->objectives.size(); ++k) {
       const std::string name = "best_" + to_string(s.setup->objectives[k]);
@@ -194,21 +198,18 @@ int run_pareto(const ParetoArgs& a) {
       extremes[name] = design_json(s, front.x[i], front.f[i]);
       dir.write(name + ".yaml", design_yaml(s, s.setup->space.values(front.x[i]),
                                             "The design of the front of study '" + s.name + "' with the " +
-                                                (k == 0 && s.setup->objectives[k] == TradeoffObjective::critical_speed
+                                                (s.setup->objectives[k] == TradeoffObjective::critical_speed
                                                      ? std::string("highest critical speed")
                                                      : "lowest " + to_string(s.setup->objectives[k])) +
                                                 ", on its first scenario."));
-      named += fmt::format("{},{:.10g},{:.10g}\n", name, reported(s.setup->objectives[0], front.f[i][0]),
-                           reported(s.setup->objectives[1], front.f[i][1]));
+      named += point_row(s, name, front.f[i]);
     }
     j["extremes"] = extremes;
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     dir.write("front.csv", front_csv(s, front));
     dir.write("generations.csv", generations);
     dir.write("named.csv", named);
-    dir.write("baseline.csv", column_name(s.setup->objectives[0]) + "," + column_name(s.setup->objectives[1]) + "\n" +
-                                  fmt::format("{:.10g},{:.10g}\n", reported(s.setup->objectives[0], baseline[0]),
-                                              reported(s.setup->objectives[1], baseline[1])));
+    dir.write("baseline.csv", points_header(s) + point_row(s, "base design", baseline));
     dir.write("marked.csv", marked_csv);
     dir.write("summary.json", j.dump(2) + "\n");
     if (!a.no_figures) dir.draw(plot_script(s), {"front.png", "hypervolume.png"});

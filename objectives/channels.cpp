@@ -5,11 +5,6 @@
 
 namespace truckopt {
 
-std::string Channel::column() const {
-  if (unit.empty()) return name;
-  return name + "_" + (unit == "m/s^2" ? std::string("mps2") : unit);
-}
-
 namespace {
 
 std::vector<Channel> make_channels() {

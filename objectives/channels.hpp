@@ -15,8 +15,13 @@ struct Channel {
   std::string name;  // e.g. "ws1_flange_force_right"
   std::string unit;  // SI: "m", "rad", "N", "m/s^2" or "" (dimensionless)
   std::function<double(const Observation&)> value;
-  // The timeseries.csv column: name and unit, e.g. "ws1_aoa_rad".
-  std::string column() const;
+  // The unit as a column-name suffix: "rad", "m", "N", "mps2", or "" when dimensionless.
+  std::string unit_suffix() const { return unit == "m/s^2" ? "mps2" : unit; }
+  // A CSV column for this channel: name, `what` (e.g. "reference") and unit, e.g.
+  // "ws1_aoa_rad" (timeseries.csv) or "ws1_aoa_reference_rad".
+  std::string column(const std::string& what = "") const {
+    return name + (what.empty() ? "" : "_" + what) + (unit.empty() ? "" : "_" + unit_suffix());
+  }
 };
 
 // Every channel, in timeseries.csv's order (after time_s and distance_m).

@@ -1,7 +1,6 @@
 #include "curving_problem.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,12 +57,9 @@ std::vector<Evaluation> CurvingProblem::batch_fitness(const std::vector<std::vec
   return parallel_batch(
       xs, s_->threads,
       [this](const std::vector<double>& x) {
-        const auto start = std::chrono::steady_clock::now();
-        Evaluation e;
-        e.x = x;
-        e.fitness = evaluate_vehicle(s_->space.apply(s_->base, x), e.details, 1);
-        e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return e;
+        return timed_evaluation(x, [&](std::string& details) {
+          return evaluate_vehicle(s_->space.apply(s_->base, x), details, 1);  // one thread per design
+        });
       },
       finished);
 }

@@ -3,9 +3,9 @@
 #include "safety.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <thread>
+
+#include "parallel.hpp"
 
 namespace truckopt {
 
@@ -38,19 +38,11 @@ std::vector<std::vector<ScenarioResult>> evaluate(const std::vector<VehicleParam
                                                   int threads) {
   std::vector<std::vector<ScenarioResult>> out(designs.size(),
                                                std::vector<ScenarioResult>(scenarios.size()));
-  const std::size_t jobs = designs.size() * scenarios.size();
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t j; (j = next.fetch_add(1)) < jobs;) {
-      const std::size_t d = j / scenarios.size(), s = j % scenarios.size();
-      out[d][s] = run_one(designs[d], scenarios[s]);
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs)));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < n; ++i) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  // Each (design, scenario) run owns its slot; run_one reports failures as statuses.
+  parallel_for(designs.size() * scenarios.size(), threads, [&](std::size_t j) {
+    const std::size_t d = j / scenarios.size(), s = j % scenarios.size();
+    out[d][s] = run_one(designs[d], scenarios[s]);
+  });
   return out;
 }
 

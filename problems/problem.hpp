@@ -44,8 +44,13 @@ class Problem {
   virtual std::size_t get_nobj() const { return 1; }  // objectives before the constraints
 };
 
-// Evaluates one design, timing it (the building block of every batch).
-Evaluation timed_evaluation(const Problem& problem, const std::vector<double>& x);
+// Evaluates one design through `fitness` (which fills in the details), timing it: the
+// building block of every batch.
+Evaluation timed_evaluation(const std::vector<double>& x,
+                            const std::function<std::vector<double>(std::string& details)>& fitness);
+inline Evaluation timed_evaluation(const Problem& problem, const std::vector<double>& x) {
+  return timed_evaluation(x, [&](std::string& details) { return problem.fitness(x, details); });
+}
 
 // Runs `xs` on `threads` workers through `evaluate_one`, reporting each as it finishes.
 std::vector<Evaluation> parallel_batch(const std::vector<std::vector<double>>& xs, int threads,
