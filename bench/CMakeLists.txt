@@ -7,5 +7,5 @@ target_link_libraries(truckopt_bench PRIVATE truckopt_model benchmark::benchmark
 add_executable(truckopt_stability_bench stability_bench.cpp)
 target_link_libraries(truckopt_stability_bench PRIVATE truckopt_design benchmark::benchmark_main)
 
-add_executable(truckopt_evaluator_bench evaluator_bench.cpp)
-target_link_libraries(truckopt_evaluator_bench PRIVATE truckopt_design benchmark::benchmark_main)
+add_executable(truckopt_curve_entry_bench curve_entry_bench.cpp)
+target_link_libraries(truckopt_curve_entry_bench PRIVATE truckopt_design benchmark::benchmark_main)

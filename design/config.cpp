@@ -461,7 +461,7 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source)
   so.output_interval = run.quantity_or("output_interval", dim::time, Bound::positive, so.output_interval);
   const std::string integrator = run.text_or("integrator", "adaptive");
   if (!parse_integrator(integrator, so.integrator))
-    run.fail("integrator", run.raw("integrator"), "expected adaptive, rk4 or rk4-thesis");
+    run.fail("integrator", run.raw("integrator"), "expected bdf, adaptive, rk4 or rk4-thesis");
   so.rk4_step = run.quantity_or("rk4_step", dim::time, Bound::positive, so.rk4_step);
   so.thesis_off_flange_step =
       run.quantity_or("thesis_off_flange_step", dim::time, Bound::positive, so.thesis_off_flange_step);
@@ -472,6 +472,17 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source)
   so.adaptive.absolute_tolerance = run.quantity_or("absolute_tolerance", dim::none, Bound::positive,
                                                    so.adaptive.absolute_tolerance);
   so.adaptive.max_step = run.quantity_or("max_step", dim::time, Bound::positive, so.adaptive.max_step);
+  StiffOptions& st = so.stiff;
+  st.relative_tolerance =
+      run.quantity_or("bdf_relative_tolerance", dim::none, Bound::positive, st.relative_tolerance);
+  st.displacement_tolerance = run.quantity_or("bdf_displacement_tolerance", dim::none,
+                                              Bound::positive, st.displacement_tolerance);
+  st.rate_tolerance =
+      run.quantity_or("bdf_rate_tolerance", dim::none, Bound::positive, st.rate_tolerance);
+  st.max_step = run.quantity_or("bdf_max_step", dim::time, Bound::positive, st.max_step);
+  const std::string events = run.text_or("bdf_events", st.events ? "on" : "off");
+  if (events != "on" && events != "off") run.fail("bdf_events", run.raw("bdf_events"), "expected on or off");
+  st.events = events == "on";
   run.finish();
 
   if (root.has("initial")) {
@@ -568,6 +579,11 @@ std::string resolved_yaml(const CurveEntryCase& c) {
   kv("relative_tolerance", c.simulation.adaptive.relative_tolerance);
   kv("absolute_tolerance", c.simulation.adaptive.absolute_tolerance);
   kv("max_step", c.simulation.adaptive.max_step);
+  kv("bdf_relative_tolerance", c.simulation.stiff.relative_tolerance);
+  kv("bdf_displacement_tolerance", c.simulation.stiff.displacement_tolerance);
+  kv("bdf_rate_tolerance", c.simulation.stiff.rate_tolerance);
+  kv("bdf_max_step", c.simulation.stiff.max_step);
+  e << YAML::Key << "bdf_events" << YAML::Value << (c.simulation.stiff.events ? "on" : "off");
   e << YAML::EndMap;
   if (c.initial) {
     e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;

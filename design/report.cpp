@@ -39,6 +39,8 @@ std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
   j["integrator"] = {{"name", to_string(c.simulation.integrator)},
                      {"accepted_steps", r.stats.accepted_steps},
                      {"rejected_steps", r.stats.rejected_steps},
+                     {"restarts_at_events", r.stats.restarts},
+                     {"jacobians", r.stats.jacobians},
                      {"smallest_step_s", r.stats.accepted_steps ? r.stats.smallest_step : 0.0},
                      {"largest_step_s", r.stats.largest_step}};
   j["normal_force_nonconverged_evaluations"] = r.normal_force_nonconverged;

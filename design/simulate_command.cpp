@@ -24,7 +24,8 @@ int run_simulate(const SimulateArgs& args) {
                         "': expected adaptive, rk4 or rk4-thesis");
     if (args.dt) {
       if (!(*args.dt > 0.0)) throw ConfigError("--dt must be a positive number of seconds");
-      if (c.simulation.integrator == IntegratorKind::adaptive)
+      if (c.simulation.integrator == IntegratorKind::adaptive ||
+          c.simulation.integrator == IntegratorKind::bdf)
         throw ConfigError("--dt applies to --integrator rk4 or rk4-thesis");
       c.simulation.rk4_step = *args.dt;
       c.simulation.thesis_off_flange_step = *args.dt;

@@ -37,7 +37,9 @@ CreepForce saturated_creep(const CreepCoefficients& nominal, double nominal_load
                            double friction_coefficient, double normal_load,
                            const Creepage& xi) {
   CreepForce f = kalker_linear(scale_to_load(nominal, normal_load, nominal_load), xi);
-  const double magnitude = std::hypot(f.longitudinal, f.lateral);
+  // Forces of 1e5 N cannot overflow the squares; std::hypot's care costs a third of
+  // this function.
+  const double magnitude = std::sqrt(f.longitudinal * f.longitudinal + f.lateral * f.lateral);
   const double eps = saturation_coefficient(magnitude, friction_coefficient * normal_load);
   f.longitudinal *= eps;
   f.lateral *= eps;

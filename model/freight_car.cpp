@@ -141,6 +141,41 @@ bool FreightCar::any_wheel_on_flange(const State& x) const {
   return false;
 }
 
+void FreightCar::flange_margins(const State& x, double* out) const {
+  const bool flexible = params_.rail_lateral_stiffness > 0.0 && params_.rail_lateral_damping > 0.0;
+  // A table without a flange on one side never reaches it: a margin that stays negative.
+  auto finite = [](double onset, double fallback) { return std::isfinite(onset) ? onset : fallback; };
+  const double onset_left = finite(contact_->flange_onset_left(), 1.0);
+  const double onset_right = finite(contact_->flange_onset_right(), -1.0);
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const int base = layout::kWheelsetBase[i];
+    const double y = x[base + layout::kWsLateral];
+    const double rl = flexible ? x[base + layout::kWsRailLeft] : 0.0;
+    const double rr = flexible ? x[base + layout::kWsRailRight] : 0.0;
+    out[2 * i] = (y - rl) - onset_left;
+    out[2 * i + 1] = onset_right - (y - rr);
+  }
+}
+
+std::vector<double> FreightCar::track_section_times(double duration) const {
+  const double L = params_.half_truck_spacing, b = params_.half_wheelbase;
+  const double offsets[] = {0.0, L, -L, L + b, L - b, -L + b, -L - b};
+  std::vector<double> times;
+  for (double boundary : track_.section_boundaries()) {
+    for (double offset : offsets) {
+      // carbody_position is increasing: bisect for the time the body reaches the boundary.
+      auto ahead = [&](double t) { return carbody_position(t) + offset - boundary; };
+      if (!(ahead(0.0) < 0.0 && ahead(duration) > 0.0)) continue;
+      double lo = 0.0, hi = duration;
+      for (int k = 0; k < 100 && hi - lo > 1e-12 * duration; ++k)
+        (ahead(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+      times.push_back(hi);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  return times;
+}
+
 bool FreightCar::derivatives(double t, const State& x, State& dx, Workspace& ws) const {
   using namespace layout;
   const VehicleParams& p = params_;

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "contact_table.hpp"
 #include "state.hpp"
@@ -73,6 +74,16 @@ class FreightCar {
   // Whether any wheel is on its flange (contact angle beyond the table's flange angle),
   // judged from the effective excursions of a state; used by the thesis's step switch.
   bool any_wheel_on_flange(const State& x) const;
+
+  // Events of the non-smooth model, for integrators that stop at them.
+  // How far each wheel is past its flange onset, m: out[2i] the left wheel of wheelset i,
+  // out[2i+1] the right; negative on the tread. A sign change is a flange contact
+  // beginning or ending (the contact point jumping between tread and throat).
+  static constexpr int kFlangeEventCount = 2 * kWheelsetCount;
+  void flange_margins(const State& x, double* out) const;
+  // Times in (0, duration) at which a body (carbody, truck or wheelset centre) passes a
+  // track section boundary, where the forcing's curvature terms change piece. Sorted.
+  std::vector<double> track_section_times(double duration) const;
 
   const VehicleParams& params() const { return params_; }
   const Track& track() const { return track_; }

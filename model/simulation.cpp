@@ -2,12 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+
+#include "integrators/bdf.hpp"
 
 namespace truckopt {
 
 const char* to_string(IntegratorKind k) {
   switch (k) {
     case IntegratorKind::adaptive: return "adaptive";
+    case IntegratorKind::bdf: return "bdf";
     case IntegratorKind::rk4: return "rk4";
     case IntegratorKind::rk4_thesis: return "rk4-thesis";
   }
@@ -15,7 +19,8 @@ const char* to_string(IntegratorKind k) {
 }
 
 bool parse_integrator(const std::string& name, IntegratorKind& out) {
-  for (IntegratorKind k : {IntegratorKind::adaptive, IntegratorKind::rk4, IntegratorKind::rk4_thesis})
+  for (IntegratorKind k : {IntegratorKind::adaptive, IntegratorKind::bdf, IntegratorKind::rk4,
+                           IntegratorKind::rk4_thesis})
     if (name == to_string(k)) {
       out = k;
       return true;
@@ -34,6 +39,13 @@ const char* to_string(RunStatus s) {
   return "unknown";
 }
 
+bool StiffOptions::IsValid(std::string* why) const {
+  if (relative_tolerance > 0 && displacement_tolerance > 0 && rate_tolerance > 0 && max_step > 0)
+    return true;
+  if (why) *why = "stiff integrator tolerances and maximum step must be positive";
+  return false;
+}
+
 bool SimulationOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
     if (why) *why = m;
@@ -43,7 +55,7 @@ bool SimulationOptions::IsValid(std::string* why) const {
   if (!(output_interval > 0.0)) return fail("output interval must be positive");
   if (!(rk4_step > 0.0 && thesis_off_flange_step > 0.0 && thesis_on_flange_step > 0.0))
     return fail("RK4 steps must be positive");
-  return adaptive.IsValid(why);
+  return adaptive.IsValid(why) && stiff.IsValid(why);
 }
 
 namespace {
@@ -76,6 +88,38 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     if (!observe(car, t, state_at(std::min(t, t1)), ws, o)) return false;
     r.samples.push_back(o);
   }
+}
+
+// The stiff integrator's view of the car.
+struct StiffSystem {
+  const FreightCar* car;
+  Workspace* ws;
+  static bool rhs(double t, const double* x, double* dx, void* user) {
+    auto& s = *static_cast<StiffSystem*>(user);
+    State xs = Eigen::Map<const State>(x), dxs;
+    if (!s.car->derivatives(t, xs, dxs, *s.ws)) return false;
+    Eigen::Map<State> out(dx);
+    out = dxs;
+    return true;
+  }
+  static void flange_events(double, const double* x, double* out, void* user) {
+    static_cast<StiffSystem*>(user)->car->flange_margins(Eigen::Map<const State>(x), out);
+  }
+};
+
+BdfOptions bdf_options(const StiffOptions& o) {
+  using namespace layout;
+  BdfOptions b;
+  b.relative_tolerance = o.relative_tolerance;
+  b.max_step = o.max_step;
+  b.absolute_tolerance.assign(kStateCount, o.displacement_tolerance);
+  auto rates = [&](int base, std::initializer_list<int> offsets) {
+    for (int k : offsets) b.absolute_tolerance[static_cast<std::size_t>(base + k)] = o.rate_tolerance;
+  };
+  for (int base : kWheelsetBase) rates(base, {kWsLateralRate, kWsYawRate, kWsSpinRate});
+  for (int base : kTruckBase) rates(base, {kTrLateralRate, kTrYawRate, kTrWarpRate});
+  rates(kCarbodyBase, {kCbLateralRate, kCbRollRate, kCbYawRate});
+  return b;
 }
 
 }  // namespace
@@ -141,6 +185,54 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     }
     t = dp.t();
     x = dp.x();
+  } else if (opt.integrator == IntegratorKind::bdf) {
+    StiffSystem system{&car, &ws_step};
+    Bdf bdf(kStateCount, bdf_options(opt.stiff));
+    bdf.set_rhs(&StiffSystem::rhs, &system);
+    if (opt.stiff.events && !getenv("NOFLANGE")) bdf.set_roots(FreightCar::kFlangeEventCount, &StiffSystem::flange_events);
+    std::vector<double> stops;
+    if (opt.stiff.events && !getenv("NOSECT")) stops = car.track_section_times(T);
+    stops.push_back(T);
+    if (!bdf.start(0.0, initial.data())) {
+      fail(RunStatus::integrator_failure, ws_step, 0.0);
+      return r;
+    }
+    std::size_t stop = 0;
+    while (bdf.t() < T) {
+      while (stops[stop] <= bdf.t()) ++stop;
+      const Bdf::Outcome s = bdf.step(stops[stop]);
+      if (s == Bdf::Outcome::failed) {
+        // CVODE gives up after repeated right-hand-side failures: say what the model saw.
+        fail(ws_step.status != ModelStatus::ok ? from_model(ws_step.status)
+                                               : RunStatus::integrator_failure,
+             ws_step, bdf.t());
+        r.message += std::string(": ") + bdf.message();
+        break;
+      }
+      if (!sample(car, next, dt_out, bdf.t_old(), bdf.t(),
+                  [&](double tt) {
+                    State xs;
+                    bdf.dense(tt, xs.data());
+                    return xs;
+                  },
+                  ws_obs, r)) {
+        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
+        break;
+      }
+      // An event: the solution's derivatives jump, so the BDF history is discarded.
+      if ((s == Bdf::Outcome::root || s == Bdf::Outcome::stop) && bdf.t() < T) {
+        ++r.stats.restarts;
+        // At a track section boundary only the forcing changes piece; the coefficients
+        // of the linearised model, and so the Jacobian, are continuous there.
+        if (!bdf.start(bdf.t(), bdf.x(), s == Bdf::Outcome::stop)) {
+          fail(RunStatus::integrator_failure, ws_step, bdf.t());
+          break;
+        }
+      }
+    }
+    t = bdf.t();
+    x = Eigen::Map<const State>(bdf.x());
+    bdf.add_stats(r.stats);
   } else {
     State f;
     ++r.stats.rhs_evaluations;

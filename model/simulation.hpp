@@ -12,7 +12,8 @@
 namespace truckopt {
 
 enum class IntegratorKind {
-  adaptive,    // Dormand-Prince 5(4), error controlled (the default)
+  adaptive,    // Dormand-Prince 5(4), error controlled
+  bdf,         // CVODE's variable-order BDF, stiff, restarted at the model's events
   rk4,         // classical RK4 at one fixed step throughout
   rk4_thesis,  // RK4 switching to a smaller step while any wheel is on its flange, as the
                // thesis's program does (MAIN PROGRAM, SUBROUTINE EQUATION)
@@ -20,11 +21,25 @@ enum class IntegratorKind {
 const char* to_string(IntegratorKind k);
 bool parse_integrator(const std::string& name, IntegratorKind& out);
 
+// The stiff integrator's error control. Absolute tolerances are per kind of state, in SI:
+// displacements and angles, and their rates.
+struct StiffOptions {
+  double relative_tolerance = 1e-4;
+  double displacement_tolerance = 1e-7;  // m or rad
+  double rate_tolerance = 1e-5;          // m/s or rad/s
+  double max_step = 0.01;                // s
+  // Stop and restart at flange contact onsets and track section boundaries instead of
+  // letting error control find them.
+  bool events = true;
+  bool IsValid(std::string* why) const;
+};
+
 struct SimulationOptions {
   double duration = 0.0;          // s
   double output_interval = 1e-3;  // s, spacing of the observation samples
   IntegratorKind integrator = IntegratorKind::adaptive;
   AdaptiveOptions adaptive;
+  StiffOptions stiff;
   double rk4_step = 1e-3;                   // s, for rk4
   double thesis_off_flange_step = 1e-3;     // DT1 of the listing, s
   double thesis_on_flange_step = 2.5e-4;    // DT2 of the listing, s

@@ -104,32 +104,40 @@ WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetM
 
   const double scale_n = std::max(loads.vertical_load, 1.0);
   const double scale_a = scale_n / loads.mass;
+  // A chord (simplified Newton) iteration on r(u) = G(u) - u: the Jacobian is formed once,
+  // by forward differences at the creep-free solution, and kept while it contracts the
+  // residual tenfold per pass; the creep forces move N_L, N_R and y_ddot only a little,
+  // so one Jacobian usually serves to the tolerance, each further pass costing one G.
+  double J[3][3];
+  bool have_jacobian = false;
+  double last_size = 0.0;
   for (int it = 1; it <= kMaxIterations; ++it) {
     out.iterations = it;
-    const Unknowns g0 = update(u, fz, m, loads, p, out);
+    const Unknowns g0 = update(u, fz, m, loads, p, out);  // out: the forces at u
     const double r[3] = {g0.n_left - u.n_left, g0.n_right - u.n_right,
                          g0.lateral_accel - u.lateral_accel};
     const double size = std::abs(r[0]) / scale_n + std::abs(r[1]) / scale_n +
                         std::abs(r[2]) / scale_a;
     if (size < kRelativeTolerance) {
-      u = g0;
       out.converged = true;
       break;
     }
-    // Newton on r(u) = G(u) - u with a forward-difference Jacobian.
-    double J[3][3];
-    const double steps[3] = {1e-7 * scale_n, 1e-7 * scale_n, 1e-7 * scale_a};
-    for (int k = 0; k < 3; ++k) {
-      Unknowns up = u;
-      (k == 0 ? up.n_left : k == 1 ? up.n_right : up.lateral_accel) += steps[k];
-      WheelsetContact scratch;
-      const Unknowns gk = update(up, fz, m, loads, p, scratch);
-      const double rk[3] = {gk.n_left - up.n_left, gk.n_right - up.n_right,
-                            gk.lateral_accel - up.lateral_accel};
-      for (int i = 0; i < 3; ++i) J[i][k] = (rk[i] - r[i]) / steps[k];
+    if (!have_jacobian || size > 0.1 * last_size) {
+      const double steps[3] = {1e-7 * scale_n, 1e-7 * scale_n, 1e-7 * scale_a};
+      for (int k = 0; k < 3; ++k) {
+        Unknowns up = u;
+        (k == 0 ? up.n_left : k == 1 ? up.n_right : up.lateral_accel) += steps[k];
+        WheelsetContact scratch;
+        const Unknowns gk = update(up, fz, m, loads, p, scratch);
+        const double rk[3] = {gk.n_left - up.n_left, gk.n_right - up.n_right,
+                              gk.lateral_accel - up.lateral_accel};
+        for (int i = 0; i < 3; ++i) J[i][k] = (rk[i] - r[i]) / steps[k];
+      }
+      have_jacobian = true;
     }
+    last_size = size;
     // Solve J du = -r by Cramer's rule (3x3).
-    auto det3 = [](double A[3][3]) {
+    auto det3 = [](const double A[3][3]) {
       return A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
              A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
              A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
@@ -150,9 +158,8 @@ WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetM
     u.n_right += du[1];
     u.lateral_accel += du[2];
   }
-  if (!out.converged) u = update(u, fz, m, loads, p, out);
-  // Final forces at the solution.
-  update(u, fz, m, loads, p, out);
+  // Not converged: the forces of the last iterate.
+  if (!out.converged) update(u, fz, m, loads, p, out);
   out.wheel_lift = u.n_left < 0.0 || u.n_right < 0.0;
   out.lateral_accel = u.lateral_accel;
   for (auto* w : {&out.left, &out.right}) {

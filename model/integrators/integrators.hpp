@@ -19,6 +19,8 @@ struct IntegratorStats {
   long rhs_evaluations = 0;
   long accepted_steps = 0;
   long rejected_steps = 0;
+  long restarts = 0;   // at events (stiff integrator)
+  long jacobians = 0;  // Jacobians formed (stiff integrator), their rhs calls counted above
   double smallest_step = std::numeric_limits<double>::infinity();
   double largest_step = 0.0;
   void record_step(double h) {

@@ -1,0 +1,134 @@
+// Where an evaluation's time goes: the derivative function, one wheelset's contact, one
+// baseline curve entry with each integrator, and a batch of 64 designs on 1 and 2
+// threads (the speed issue). Compare rows of one run; absolute times drift.
+#include <benchmark/benchmark.h>
+
+#include "catalog.hpp"
+#include "config.hpp"
+#include "evaluator.hpp"
+#include "simulation.hpp"
+
+namespace {
+
+using namespace truckopt;
+
+const CurveEntryCase& baseline() {
+  static const CurveEntryCase c =
+      read_case(parse_yaml(catalog_yaml("baseline"), "baseline"), "baseline");
+  return c;
+}
+
+// The baseline's state 2.5 s in: the lead wheelset on its flange in the spiral.
+struct OnFlange {
+  FreightCar car = baseline().make_car();
+  State x;
+  double t = 2.5;
+  OnFlange() {
+    Workspace ws;
+    SimulationOptions o = baseline().simulation;
+    o.duration = t;
+    x = simulate(car, car.centred_equilibrium(ws), o).final_state;
+  }
+};
+const OnFlange& on_flange() {
+  static const OnFlange s;
+  return s;
+}
+
+void BM_Derivatives(benchmark::State& state) {
+  const OnFlange& s = on_flange();
+  Workspace ws;
+  State dx;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.car.derivatives(s.t, s.x, dx, ws));
+    benchmark::DoNotOptimize(dx.data());
+  }
+}
+BENCHMARK(BM_Derivatives);
+
+// One wheelset: the table lookup at its effective excursions, then the creep forces and
+// the normal-force iteration (loads of the lead wheelset on its flange).
+void BM_WheelsetContact(benchmark::State& state) {
+  const OnFlange& s = on_flange();
+  Workspace ws;
+  State dx;
+  s.car.derivatives(s.t, s.x, dx, ws);
+  const ContactTable& table = s.car.contact_table();
+  const double y = s.x[layout::kWsLateral] - ws.rail_left[0];
+  WheelsetLoads loads;
+  loads.mass = s.car.params().wheelset_mass;
+  loads.roll_inertia = s.car.params().wheelset_yaw_inertia;
+  loads.vertical_load = ws.contact[0].left.vertical() + ws.contact[0].right.vertical();
+  loads.lateral_force = -(ws.contact[0].left.lateral() + ws.contact[0].right.lateral());
+  WheelsetMotion motion;
+  motion.yaw = s.x[layout::kWsYaw];
+  motion.speed = s.car.speed(s.t);
+  motion.curvature = 1.0 / 700.0;
+  WheelRailParams p{s.car.params().creep, s.car.nominal_wheel_load(),
+                    s.car.params().friction_coefficient, s.car.params().half_contact_spacing,
+                    table.nominal_rolling_radius()};
+  int iterations = 0;
+  for (auto _ : state) {
+    ContactGeometry g;
+    table.evaluate(y, g);
+    const WheelsetContact c = solve_wheelset_contact(g, motion, loads, p);
+    iterations = c.iterations;
+    benchmark::DoNotOptimize(c.lateral_accel);
+  }
+  state.counters["newton_iterations"] = iterations;
+}
+BENCHMARK(BM_WheelsetContact);
+
+void curve_entry(benchmark::State& state, IntegratorKind kind, double dt) {
+  const CurveEntryCase& c = baseline();
+  const FreightCar car = c.make_car();
+  Workspace ws;
+  const State x0 = car.centred_equilibrium(ws);
+  SimulationOptions o = c.simulation;
+  o.integrator = kind;
+  if (dt > 0.0) {
+    o.rk4_step = o.thesis_off_flange_step = dt;
+    o.thesis_on_flange_step = 0.25 * dt;
+  }
+  SimulationResult r;
+  for (auto _ : state) {
+    r = simulate(car, x0, o);
+    benchmark::DoNotOptimize(r.samples.data());
+  }
+  state.counters["rhs"] = static_cast<double>(r.stats.rhs_evaluations);
+  state.counters["steps"] = static_cast<double>(r.stats.accepted_steps);
+  state.counters["samples"] = static_cast<double>(r.samples.size());
+  if (r.status != RunStatus::ok) state.SkipWithError(r.message.c_str());
+}
+BENCHMARK_CAPTURE(curve_entry, rk4_0_75ms, IntegratorKind::rk4, 0.75e-3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(curve_entry, rk4_thesis_1ms, IntegratorKind::rk4_thesis, 1e-3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(curve_entry, adaptive_dp54, IntegratorKind::adaptive, 0.0)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(curve_entry, bdf, IntegratorKind::bdf, 0.0)->Unit(benchmark::kMillisecond);
+
+// 64 designs of the baseline (primary stiffnesses and interaxle shear varied) through
+// the full curve entry with the case's own integrator.
+void BM_EvaluateBatch64(benchmark::State& state) {
+  const CurveEntryCase& c = baseline();
+  Scenario sc;
+  sc.track = c.track;
+  sc.run = c.run;
+  sc.simulation = c.simulation;
+  sc.contact = std::make_shared<const ContactTable>(c.contact_table);
+  std::vector<VehicleParams> designs;
+  for (int i = 0; i < 64; ++i) {
+    VehicleParams p = c.vehicle;
+    p.interaxle_shear_stiffness = 1e6 * (i % 4);
+    p.primary_lateral.stiffness *= 0.5 + 0.25 * ((i / 4) % 4);
+    p.primary_longitudinal.stiffness *= 0.5 + 0.25 * (i / 16);
+    designs.push_back(p);
+  }
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(evaluate(designs, {sc}, threads).size());
+  state.counters["designs"] = 64;
+}
+BENCHMARK(BM_EvaluateBatch64)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

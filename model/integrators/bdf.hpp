@@ -1,0 +1,88 @@
+// A stiff integrator: SUNDIALS CVODE's variable-order BDF (orders 1-5) with a modified
+// Newton iteration on a dense LU factorisation of I - gamma J, J by difference quotients
+// and both reused over many steps, plus CVODE's root finding for events. Like the
+// explicit integrators it knows nothing of the physics: it sees a right-hand side over
+// n doubles, n root functions, and stop times at which the caller restarts it.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "integrators.hpp"
+
+namespace truckopt {
+
+struct BdfOptions {
+  double relative_tolerance = 1e-4;
+  std::vector<double> absolute_tolerance;  // per state (SI units); size n
+  double initial_step = 0.0;               // s, after every (re)start; 0: CVODE's estimate
+  double max_step = 0.01;                  // s
+  int max_order = 5;
+};
+
+class Bdf {
+ public:
+  // f(t, x, dxdt, user): false if x lies outside the model's domain (CVODE then retries
+  // with a shorter step). g(t, x, out, user): the root functions, out[0..roots-1].
+  using Rhs = bool (*)(double t, const double* x, double* dxdt, void* user);
+  using Roots = void (*)(double t, const double* x, double* out, void* user);
+
+  Bdf(int n, BdfOptions options);
+  ~Bdf();
+  Bdf(const Bdf&) = delete;
+  Bdf& operator=(const Bdf&) = delete;
+
+  void set_rhs(Rhs f, void* user) { rhs_ = f, user_ = user; }
+  void set_roots(int count, Roots g) { root_count_ = count, roots_ = g; }
+
+  // Starts (or, after a discontinuity, restarts at order 1) from (t, x). With
+  // keep_jacobian the last Jacobian serves the first step after the restart.
+  bool start(double t, const double* x, bool keep_jacobian = false);
+
+  enum class Outcome { step, root, stop, failed };
+  // One internal step, never past t_stop: `step` (an ordinary step), `stop` (reached
+  // t_stop exactly), `root` (a root function changed sign; t() is the root, x() the state
+  // there, roots_found() says which), or `failed` (message() says why).
+  Outcome step(double t_stop);
+
+  // State at t_old() <= t <= t() from the interpolating polynomial.
+  void dense(double t, double* x) const;
+  double t() const { return t_; }
+  double t_old() const { return t_old_; }
+  const double* x() const;
+  const std::vector<int>& roots_found() const { return roots_found_; }
+  const char* message() const { return message_; }
+
+  // Counts since construction, over all restarts; rhs evaluations include the Jacobian's.
+  void add_stats(IntegratorStats& stats) const;
+
+ private:
+  struct Sundials;  // CVODE's objects, kept out of this header
+  struct Counters {
+    long rhs = 0, steps = 0, rejected = 0, jacobians = 0;
+    Counters operator+(const Counters& o) const {
+      return {rhs + o.rhs, steps + o.steps, rejected + o.rejected, jacobians + o.jacobians};
+    }
+  };
+  Counters current() const;  // CVODE's counters since the last (re)start
+
+  int n_;
+  BdfOptions opt_;
+  std::unique_ptr<Sundials> s_;
+  Rhs rhs_ = nullptr;
+  Roots roots_ = nullptr;
+  void* user_ = nullptr;
+  int root_count_ = 0;
+  double t_ = 0.0, t_old_ = 0.0;
+  std::vector<int> roots_found_;
+  const char* message_ = "";
+  Counters done_;  // over the restarts before the current one
+  long jacobian_rhs_ = 0;  // rhs calls of our Jacobians since the last restart
+  std::vector<double> jacobian_;  // the last one, column-major
+  bool has_jacobian_ = false, reuse_jacobian_ = false;
+  double smallest_ = 0.0, largest_ = 0.0;
+
+  friend struct BdfCallbacks;
+};
+
+}  // namespace truckopt
