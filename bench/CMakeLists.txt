@@ -9,3 +9,7 @@ target_link_libraries(truckopt_stability_bench PRIVATE truckopt_design benchmark
 
 add_executable(truckopt_curve_entry_bench curve_entry_bench.cpp)
 target_link_libraries(truckopt_curve_entry_bench PRIVATE truckopt_design benchmark::benchmark_main)
+
+# Not a Google Benchmark: the integrator accuracy and speed-up tables of bench/README.md.
+add_executable(truckopt_integrator_accuracy integrator_accuracy.cpp)
+target_link_libraries(truckopt_integrator_accuracy PRIVATE truckopt_design)

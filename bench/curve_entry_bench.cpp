@@ -35,12 +35,16 @@ const OnFlange& on_flange() {
   return s;
 }
 
+// Alternating between two states 1 um apart, so that no wheelset's contact is answered
+// from the workspace's memo (which serves the Jacobian's columns).
 void BM_Derivatives(benchmark::State& state) {
   const OnFlange& s = on_flange();
+  const State x[2] = {s.x, s.x + State::Constant(1e-6)};
   Workspace ws;
   State dx;
+  int k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(s.car.derivatives(s.t, s.x, dx, ws));
+    benchmark::DoNotOptimize(s.car.derivatives(s.t, x[k ^= 1], dx, ws));
     benchmark::DoNotOptimize(dx.data());
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace truckopt {
@@ -86,7 +87,13 @@ bool FreightCar::wheelset_contact(int i, const State& x, double rail_left, doubl
   m.roll_rate = g.roll_slope * motion.lateral_rate;
   loads.roll_slope = g.roll_slope;
   loads.roll_accel_offset += g.roll_curvature * motion.lateral_rate * motion.lateral_rate;
-  ws.contact[i] = solve_wheelset_contact(g, m, loads, wheel_rail_);
+  Workspace::ContactMemo& memo = ws.memo[static_cast<std::size_t>(i)];
+  auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  if (!(memo.car == this && same(memo.geometry, g) && same(memo.motion, m) &&
+        same(memo.loads, loads))) {
+    ws.contact[i] = solve_wheelset_contact(g, m, loads, wheel_rail_);
+    memo = {this, g, m, loads};
+  }
   ws.rail_left[i] = rail_left;
   ws.rail_right[i] = rail_right;
   return true;

@@ -52,6 +52,16 @@ struct Workspace {
   std::array<WheelsetContact, kWheelsetCount> contact{};
   std::array<double, kWheelsetCount> rail_left{}, rail_right{};  // rail deflections used
   std::array<double, kWheelsetCount> position{};  // s of each wheelset, m
+  // The last contact solution of each wheelset and what it was solved for: a
+  // difference-quotient Jacobian perturbs one state at a time, and most leave most
+  // wheelsets' contact inputs bit for bit unchanged.
+  struct ContactMemo {
+    const void* car = nullptr;
+    ContactGeometry geometry;
+    WheelsetMotion motion;
+    WheelsetLoads loads;
+  };
+  std::array<ContactMemo, kWheelsetCount> memo{};
 };
 
 class FreightCar {

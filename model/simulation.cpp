@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 
 #include "integrators/bdf.hpp"
 
@@ -189,9 +188,9 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     StiffSystem system{&car, &ws_step};
     Bdf bdf(kStateCount, bdf_options(opt.stiff));
     bdf.set_rhs(&StiffSystem::rhs, &system);
-    if (opt.stiff.events && !getenv("NOFLANGE")) bdf.set_roots(FreightCar::kFlangeEventCount, &StiffSystem::flange_events);
+    if (opt.stiff.events) bdf.set_roots(FreightCar::kFlangeEventCount, &StiffSystem::flange_events);
     std::vector<double> stops;
-    if (opt.stiff.events && !getenv("NOSECT")) stops = car.track_section_times(T);
+    if (opt.stiff.events) stops = car.track_section_times(T);
     stops.push_back(T);
     if (!bdf.start(0.0, initial.data())) {
       fail(RunStatus::integrator_failure, ws_step, 0.0);
@@ -219,12 +218,15 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
         fail(from_model(ws_obs.status), ws_obs, next * dt_out);
         break;
       }
-      // An event: the solution's derivatives jump, so the BDF history is discarded.
-      if ((s == Bdf::Outcome::root || s == Bdf::Outcome::stop) && bdf.t() < T) {
+      // A flange contact beginning or ending moves the contact point across the table's
+      // jump: the solution's derivatives jump, so the BDF history is discarded. At a track
+      // section boundary only the superelevation's second derivative jumps (a step of
+      // about 0.02 m/s^2 in the bodies' lateral forcing on the baseline): the step ends
+      // exactly there and the history is kept, error control lowering the order if it
+      // must (restarting there too cost 40 % more steps and no accuracy, model/README.md).
+      if (s == Bdf::Outcome::root && bdf.t() < T) {
         ++r.stats.restarts;
-        // At a track section boundary only the forcing changes piece; the coefficients
-        // of the linearised model, and so the Jacobian, are continuous there.
-        if (!bdf.start(bdf.t(), bdf.x(), s == Bdf::Outcome::stop)) {
+        if (!bdf.start(bdf.t(), bdf.x())) {
           fail(RunStatus::integrator_failure, ws_step, bdf.t());
           break;
         }

@@ -37,10 +37,8 @@ Unknowns update(const Unknowns& u, const Frozen& fz, const WheelsetMotion& m,
                 const WheelsetLoads& loads, const WheelRailParams& p, WheelsetContact& out) {
   const double nl = std::max(u.n_left, 0.0), nr = std::max(u.n_right, 0.0);
   auto creep = [&](double n, const Creepage& xi) {
-    if (!p.saturate) {
-      if (!(p.friction_coefficient > 0.0)) return CreepForce{};  // the creep-free start
-      return kalker_linear(scale_to_load(p.creep, n, p.nominal_wheel_load), xi);
-    }
+    if (!(p.friction_coefficient > 0.0)) return CreepForce{};  // the creep-free start
+    if (!p.saturate) return kalker_linear(scale_to_load(p.creep, n, p.nominal_wheel_load), xi);
     return saturated_creep(p.creep, p.nominal_wheel_load, p.friction_coefficient, n, xi);
   };
   resolve(creep(nl, fz.xi_left), fz.cl, fz.sl, m.yaw, +1.0, out.left);

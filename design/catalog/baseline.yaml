@@ -106,16 +106,16 @@ run:
   # 6 s: the trailing truck (37.2 ft behind the lead) leaves the spiral at 3.9 s; the rest
   # shows the settling in the body of the curve.
   duration: "6 s"
-  output_interval: "1 ms"
+  output_interval: "10 ms"
   integrator: adaptive
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: "10 ms"
   # The stiff integrator (integrator: bdf); see model/README.md, "Integrators".
-  bdf_relative_tolerance: 1e-4
-  bdf_displacement_tolerance: 1e-7   # m or rad
-  bdf_rate_tolerance: 1e-5           # m/s or rad/s
-  bdf_max_step: "10 ms"
+  bdf_relative_tolerance: 3e-4
+  bdf_displacement_tolerance: 3e-6   # m or rad
+  bdf_rate_tolerance: 3e-4           # m/s or rad/s
+  bdf_max_step: "50 ms"
   bdf_events: "on"                   # restart at flange onsets and track section boundaries
   # DECIDED: the thesis's DT1, DT2 are not given. The stiffest mode off the flange is the
   # longitudinal creep damping of the spin perturbation (2 r0^2 f33 / (V I_WY) = 1600/s at

@@ -3,11 +3,10 @@
 find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
 find_library(SUNDIALS_SUNMATRIXDENSE sundials_sunmatrixdense REQUIRED)
-find_library(SUNDIALS_SUNLINSOLDENSE sundials_sunlinsoldense REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 
 add_library(truckopt_integrators bdf.cpp)
 target_include_directories(truckopt_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(truckopt_integrators PRIVATE ${SUNDIALS_INCLUDE_DIR})
-target_link_libraries(truckopt_integrators PRIVATE ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
-                      ${SUNDIALS_SUNMATRIXDENSE} ${SUNDIALS_SUNLINSOLDENSE})
+target_link_libraries(truckopt_integrators PRIVATE ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL} ${SUNDIALS_SUNMATRIXDENSE}
+                      Eigen3::Eigen)

@@ -3,16 +3,57 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/LU>
+
 namespace truckopt {
+
+namespace {
+
+// The Newton matrix I - gamma J factorised by Eigen's blocked partial-pivoting LU: for the
+// 46 states about five times faster than SUNDIALS' own dense LU, which took a third of a
+// curve entry.
+struct EigenLu {
+  explicit EigenLu(int n) : lu(n) {}
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
+SUNLinearSolver make_eigen_lu(SUNContext context, int n) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(context);
+  if (!s) return nullptr;
+  s->content = new EigenLu(n);
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->setup = [](SUNLinearSolver self, SUNMatrix a) -> int {
+    auto& lu = static_cast<EigenLu*>(self->content)->lu;
+    const auto n = SM_ROWS_D(a);
+    lu.compute(Eigen::Map<const Eigen::MatrixXd>(SM_DATA_D(a), n, n));  // column-major both
+    const double smallest = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+    return smallest > 0.0 && std::isfinite(smallest) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  };
+  s->ops->solve = [](SUNLinearSolver self, SUNMatrix, N_Vector x, N_Vector b, realtype) -> int {
+    auto& lu = static_cast<EigenLu*>(self->content)->lu;
+    const auto n = lu.rows();
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) =
+        lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n));
+    return SUNLS_SUCCESS;
+  };
+  s->ops->free = [](SUNLinearSolver self) -> int {
+    delete static_cast<EigenLu*>(self->content);
+    self->content = nullptr;
+    SUNLinSolFreeEmpty(self);
+    return SUNLS_SUCCESS;
+  };
+  return s;
+}
+
+}  // namespace
 
 struct Bdf::Sundials {
   SUNContext context = nullptr;
@@ -48,19 +89,12 @@ struct BdfCallbacks {
     b.roots_(t, N_VGetArrayPointer(y), out, b.user_);
     return 0;
   }
-  // Difference-quotient Jacobian, one column per state. Right after a restart that kept the
-  // Jacobian (a discontinuity in the forcing, not in the state's coefficients) the last
-  // one is handed back instead.
+  // Difference-quotient Jacobian, one column per state (CVODE's own would do the same;
+  // this one counts its right-hand sides and chooses the increments).
   static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
                       N_Vector tmp, N_Vector, N_Vector) {
     Bdf& b = *static_cast<Bdf*>(user);
     const int n = b.n_;
-    double* cached = b.jacobian_.data();
-    if (b.reuse_jacobian_) {
-      b.reuse_jacobian_ = false;
-      for (int j = 0; j < n; ++j) std::copy(cached + j * n, cached + (j + 1) * n, SM_COLUMN_D(J, j));
-      return 0;
-    }
     double* x = N_VGetArrayPointer(y);
     const double* f0 = N_VGetArrayPointer(fy);
     double* f1 = N_VGetArrayPointer(tmp);
@@ -77,9 +111,7 @@ struct BdfCallbacks {
       if (!ok) return 1;
       double* col = SM_COLUMN_D(J, j);
       for (int i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / inc;
-      std::copy(col, col + n, cached + j * n);
     }
-    b.has_jacobian_ = true;
     return 0;
   }
   // CVODE reports failures through its return codes, which step() turns into
@@ -88,7 +120,7 @@ struct BdfCallbacks {
 };
 
 Bdf::Bdf(int n, BdfOptions options)
-    : n_(n), opt_(std::move(options)), s_(new Sundials), jacobian_(std::size_t(n) * n) {
+    : n_(n), opt_(std::move(options)), s_(new Sundials) {
   if (static_cast<int>(opt_.absolute_tolerance.size()) != n)
     throw std::invalid_argument("BDF: one absolute tolerance per state is needed");
   if (SUNContext_Create(nullptr, &s_->context) != 0) throw std::runtime_error("SUNContext_Create");
@@ -98,7 +130,7 @@ Bdf::Bdf(int n, BdfOptions options)
   std::copy(opt_.absolute_tolerance.begin(), opt_.absolute_tolerance.end(),
             N_VGetArrayPointer(s_->atol));
   s_->jacobian = SUNDenseMatrix(n, n, s_->context);
-  s_->solver = SUNLinSol_Dense(s_->y, s_->jacobian, s_->context);
+  s_->solver = make_eigen_lu(s_->context, n);
   s_->cvode = CVodeCreate(CV_BDF, s_->context);
   if (!s_->y || !s_->scratch || !s_->atol || !s_->jacobian || !s_->solver || !s_->cvode)
     throw std::runtime_error("BDF: SUNDIALS could not allocate");
@@ -108,8 +140,7 @@ Bdf::~Bdf() = default;
 
 const double* Bdf::x() const { return N_VGetArrayPointer(s_->y); }
 
-bool Bdf::start(double t, const double* x, bool keep_jacobian) {
-  reuse_jacobian_ = keep_jacobian && has_jacobian_;
+bool Bdf::start(double t, const double* x) {
   std::copy(x, x + n_, N_VGetArrayPointer(s_->y));
   void* m = s_->cvode;
   if (!s_->initialised) {
@@ -125,9 +156,9 @@ bool Bdf::start(double t, const double* x, bool keep_jacobian) {
     // Lightly damped modes (the primary suspension's) sit near the imaginary axis, where
     // BDF of order 3-5 is not stable; CVODE's detector lowers the order there.
     CVodeSetStabLimDet(m, SUNTRUE);
-    if (getenv("MSBJ")) CVodeSetJacEvalFrequency(m, atol(getenv("MSBJ")));
-    if (getenv("MSBP")) CVodeSetLSetupFrequency(m, atol(getenv("MSBP")));
-    if (getenv("NOSTLD")) CVodeSetStabLimDet(m, SUNFALSE);
+    CVodeSetMaxNonlinIters(m, opt_.max_newton_iterations);
+    CVodeSetDeltaGammaMaxLSetup(m, opt_.gamma_change_for_setup);
+    CVodeSetJacEvalFrequency(m, opt_.steps_per_jacobian);
     if (root_count_ > 0) {
       CVodeRootInit(m, root_count_, BdfCallbacks::roots);
       CVodeSetNoInactiveRootWarn(m);

@@ -18,6 +18,12 @@ struct BdfOptions {
   double initial_step = 0.0;               // s, after every (re)start; 0: CVODE's estimate
   double max_step = 0.01;                  // s
   int max_order = 5;
+  // CVODE's Newton settings, from measurements on the baseline curve entry (bench/README):
+  // with CVODE's defaults (3, 0.3, 51) a run needed 20 % more right-hand sides, most of
+  // them for Jacobians re-formed after Newton failures in flange contact.
+  int max_newton_iterations = 5;        // per step before the step counts as failed
+  double gamma_change_for_setup = 0.6;  // relative change of h*beta that re-factorises
+  int steps_per_jacobian = 200;         // at most, between Jacobians
 };
 
 class Bdf {
@@ -35,9 +41,9 @@ class Bdf {
   void set_rhs(Rhs f, void* user) { rhs_ = f, user_ = user; }
   void set_roots(int count, Roots g) { root_count_ = count, roots_ = g; }
 
-  // Starts (or, after a discontinuity, restarts at order 1) from (t, x). With
-  // keep_jacobian the last Jacobian serves the first step after the restart.
-  bool start(double t, const double* x, bool keep_jacobian = false);
+  // Starts (or, after a discontinuity, restarts at order 1 with a fresh Jacobian) from
+  // (t, x).
+  bool start(double t, const double* x);
 
   enum class Outcome { step, root, stop, failed };
   // One internal step, never past t_stop: `step` (an ordinary step), `stop` (reached
@@ -78,8 +84,6 @@ class Bdf {
   const char* message_ = "";
   Counters done_;  // over the restarts before the current one
   long jacobian_rhs_ = 0;  // rhs calls of our Jacobians since the last restart
-  std::vector<double> jacobian_;  // the last one, column-major
-  bool has_jacobian_ = false, reuse_jacobian_ = false;
   double smallest_ = 0.0, largest_ = 0.0;
 
   friend struct BdfCallbacks;
