@@ -81,6 +81,10 @@ int main(int argc, char** argv) {
     o.adaptive.absolute_tolerance = 1e-7;
   });
   add("bdf (case tolerances)", [](SimulationOptions& o) { o.integrator = IntegratorKind::bdf; });
+  add("bdf, orders up to 5", [](SimulationOptions& o) {
+    o.integrator = IntegratorKind::bdf;
+    o.stiff.max_order = 5;
+  });
   add("bdf, no events", [](SimulationOptions& o) {
     o.integrator = IntegratorKind::bdf;
     o.stiff.events = false;

@@ -459,7 +459,7 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source)
   SimulationOptions& so = c.simulation;
   so.duration = run.quantity("duration", dim::time, Bound::positive);
   so.output_interval = run.quantity_or("output_interval", dim::time, Bound::positive, so.output_interval);
-  const std::string integrator = run.text_or("integrator", "adaptive");
+  const std::string integrator = run.text_or("integrator", "bdf");
   if (!parse_integrator(integrator, so.integrator))
     run.fail("integrator", run.raw("integrator"), "expected bdf, adaptive, rk4 or rk4-thesis");
   so.rk4_step = run.quantity_or("rk4_step", dim::time, Bound::positive, so.rk4_step);
@@ -480,6 +480,10 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source)
   st.rate_tolerance =
       run.quantity_or("bdf_rate_tolerance", dim::none, Bound::positive, st.rate_tolerance);
   st.max_step = run.quantity_or("bdf_max_step", dim::time, Bound::positive, st.max_step);
+  const double order = run.quantity_or("bdf_max_order", dim::none, Bound::positive, st.max_order);
+  if (order != std::floor(order) || order < 1 || order > 5)
+    run.fail("bdf_max_order", run.raw("bdf_max_order"), "expected a whole number from 1 to 5");
+  st.max_order = static_cast<int>(order);
   const std::string events = run.text_or("bdf_events", st.events ? "on" : "off");
   if (events != "on" && events != "off") run.fail("bdf_events", run.raw("bdf_events"), "expected on or off");
   st.events = events == "on";
@@ -583,6 +587,7 @@ std::string resolved_yaml(const CurveEntryCase& c) {
   kv("bdf_displacement_tolerance", c.simulation.stiff.displacement_tolerance);
   kv("bdf_rate_tolerance", c.simulation.stiff.rate_tolerance);
   kv("bdf_max_step", c.simulation.stiff.max_step);
+  kv("bdf_max_order", c.simulation.stiff.max_order);
   e << YAML::Key << "bdf_events" << YAML::Value << (c.simulation.stiff.events ? "on" : "off");
   e << YAML::EndMap;
   if (c.initial) {

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--set", sim.overrides, "override a key, e.g. --set run.speed='40 ft/s'")
       ->take_all();
   simulate->add_option("--out", sim.out, "output folder (default: a new folder under runs/)");
-  simulate->add_option("--integrator", sim.integrator, "adaptive (default), rk4 or rk4-thesis");
+  simulate->add_option("--integrator", sim.integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
   simulate->add_option("--dt", sim.dt, "RK4 step in seconds (rk4: throughout; rk4-thesis: the "
                                        "off-flange step, on-flange a quarter of it)");
   simulate->add_flag("--no-figures", sim.no_figures, "skip the gnuplot figures");

@@ -21,7 +21,7 @@ int run_simulate(const SimulateArgs& args) {
     if (!args.integrator.empty() &&
         !parse_integrator(args.integrator, c.simulation.integrator))
       throw ConfigError("--integrator '" + args.integrator +
-                        "': expected adaptive, rk4 or rk4-thesis");
+                        "': expected bdf, adaptive, rk4 or rk4-thesis");
     if (args.dt) {
       if (!(*args.dt > 0.0)) throw ConfigError("--dt must be a positive number of seconds");
       if (c.simulation.integrator == IntegratorKind::adaptive ||
@@ -33,7 +33,8 @@ int run_simulate(const SimulateArgs& args) {
     }
     std::string why;
     if (!c.simulation.IsValid(&why)) throw ConfigError(source + ": run: " + why);
-    if (c.simulation.integrator == IntegratorKind::adaptive &&
+    if ((c.simulation.integrator == IntegratorKind::adaptive ||
+         c.simulation.integrator == IntegratorKind::bdf) &&
         c.vehicle.rail_lateral_stiffness > 0.0 && c.vehicle.rail_lateral_damping == 0.0)
       throw ConfigError(source + ": key 'vehicle.wheel_rail.rail_lateral_damping': zero "
                         "(quasi-static rails) needs run.integrator rk4 or rk4-thesis");

@@ -91,7 +91,8 @@ bool FreightCar::wheelset_contact(int i, const State& x, double rail_left, doubl
   auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   if (!(memo.car == this && same(memo.geometry, g) && same(memo.motion, m) &&
         same(memo.loads, loads))) {
-    ws.contact[i] = solve_wheelset_contact(g, m, loads, wheel_rail_);
+    const bool warm = ws.warm_start_contact && memo.car == this;
+    ws.contact[i] = solve_wheelset_contact(g, m, loads, wheel_rail_, warm ? &ws.contact[i] : nullptr);
     memo = {this, g, m, loads};
   }
   ws.rail_left[i] = rail_left;

@@ -62,6 +62,9 @@ struct Workspace {
     WheelsetLoads loads;
   };
   std::array<ContactMemo, kWheelsetCount> memo{};
+  // Start each contact iteration from this workspace's last solution (for a series of
+  // observations; never for an integrator's right-hand side, see solve_wheelset_contact).
+  bool warm_start_contact = false;
 };
 
 class FreightCar {

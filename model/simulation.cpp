@@ -39,9 +39,10 @@ const char* to_string(RunStatus s) {
 }
 
 bool StiffOptions::IsValid(std::string* why) const {
-  if (relative_tolerance > 0 && displacement_tolerance > 0 && rate_tolerance > 0 && max_step > 0)
+  if (relative_tolerance > 0 && displacement_tolerance > 0 && rate_tolerance > 0 && max_step > 0 &&
+      max_order >= 1 && max_order <= 5)
     return true;
-  if (why) *why = "stiff integrator tolerances and maximum step must be positive";
+  if (why) *why = "stiff integrator tolerances and maximum step must be positive, its order 1 to 5";
   return false;
 }
 
@@ -111,6 +112,7 @@ BdfOptions bdf_options(const StiffOptions& o) {
   BdfOptions b;
   b.relative_tolerance = o.relative_tolerance;
   b.max_step = o.max_step;
+  b.max_order = o.max_order;
   b.absolute_tolerance.assign(kStateCount, o.displacement_tolerance);
   auto rates = [&](int base, std::initializer_list<int> offsets) {
     for (int k : offsets) b.absolute_tolerance[static_cast<std::size_t>(base + k)] = o.rate_tolerance;
@@ -134,8 +136,9 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     return r;
   }
   const VehicleParams& vp = car.params();
-  if (opt.integrator == IntegratorKind::adaptive && vp.rail_lateral_stiffness > 0.0 &&
-      vp.rail_lateral_damping == 0.0) {
+  const bool error_controlled =
+      opt.integrator == IntegratorKind::adaptive || opt.integrator == IntegratorKind::bdf;
+  if (error_controlled && vp.rail_lateral_stiffness > 0.0 && vp.rail_lateral_damping == 0.0) {
     // Quasi-static rails make the rail deflection an algebraic function of the state that
     // jumps where the contact jumps (tread to throat); error control cannot step across
     // it. The thesis integrated this variant with fixed-step RK4.
@@ -144,6 +147,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     return r;
   }
   Workspace ws_step, ws_obs;
+  ws_obs.warm_start_contact = true;  // samples a few ms apart: fewer contact passes
   auto rhs = [&](double t, const State& x, State& dx) { return car.derivatives(t, x, dx, ws_step); };
   auto fail = [&](RunStatus s, const Workspace& ws, double t) {
     r.status = s;

@@ -12,8 +12,8 @@
 namespace truckopt {
 
 enum class IntegratorKind {
+  bdf,         // CVODE's BDF, stiff, restarted at flange onsets (the default)
   adaptive,    // Dormand-Prince 5(4), error controlled
-  bdf,         // CVODE's variable-order BDF, stiff, restarted at the model's events
   rk4,         // classical RK4 at one fixed step throughout
   rk4_thesis,  // RK4 switching to a smaller step while any wheel is on its flange, as the
                // thesis's program does (MAIN PROGRAM, SUBROUTINE EQUATION)
@@ -27,7 +27,8 @@ struct StiffOptions {
   double relative_tolerance = 1e-4;
   double displacement_tolerance = 1e-7;  // m or rad
   double rate_tolerance = 1e-5;          // m/s or rad/s
-  double max_step = 0.01;                // s
+  double max_step = 0.05;                // s
+  int max_order = 2;                     // of the BDF formulas, 1-5
   // Stop and restart at flange contact onsets and track section boundaries instead of
   // letting error control find them.
   bool events = true;
@@ -37,7 +38,7 @@ struct StiffOptions {
 struct SimulationOptions {
   double duration = 0.0;          // s
   double output_interval = 1e-3;  // s, spacing of the observation samples
-  IntegratorKind integrator = IntegratorKind::adaptive;
+  IntegratorKind integrator = IntegratorKind::bdf;
   AdaptiveOptions adaptive;
   StiffOptions stiff;
   double rk4_step = 1e-3;                   // s, for rk4

@@ -1,5 +1,6 @@
 #include "wheel_rail.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace truckopt {
@@ -66,7 +67,8 @@ Unknowns update(const Unknowns& u, const Frozen& fz, const WheelsetMotion& m,
 }  // namespace
 
 WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetMotion& m,
-                                       const WheelsetLoads& loads, const WheelRailParams& p) {
+                                       const WheelsetLoads& loads, const WheelRailParams& p,
+                                       const WheelsetContact* warm) {
   Frozen fz;
   const double phi = g.roll;
   fz.gl = g.left.contact_angle + phi;
@@ -97,8 +99,16 @@ WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetM
   WheelRailParams no_creep = p;
   no_creep.friction_coefficient = 0.0;
   Unknowns u{loads.vertical_load / 2, loads.vertical_load / 2, 0.0};
-  u = update(u, fz, m, loads, no_creep, out);
-  u = update(u, fz, m, loads, no_creep, out);  // the lateral acceleration now consistent
+  double (&J)[3][3] = out.jacobian;
+  bool have_jacobian = false;
+  if (warm && warm->converged && warm->left.normal > 0.0 && warm->right.normal > 0.0) {
+    u = {warm->left.normal, warm->right.normal, warm->lateral_accel};
+    std::copy(&warm->jacobian[0][0], &warm->jacobian[0][0] + 9, &J[0][0]);
+    have_jacobian = true;
+  } else {
+    u = update(u, fz, m, loads, no_creep, out);
+    u = update(u, fz, m, loads, no_creep, out);  // the lateral acceleration now consistent
+  }
 
   const double scale_n = std::max(loads.vertical_load, 1.0);
   const double scale_a = scale_n / loads.mass;
@@ -106,8 +116,6 @@ WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetM
   // by forward differences at the creep-free solution, and kept while it contracts the
   // residual tenfold per pass; the creep forces move N_L, N_R and y_ddot only a little,
   // so one Jacobian usually serves to the tolerance, each further pass costing one G.
-  double J[3][3];
-  bool have_jacobian = false;
   double last_size = 0.0;
   for (int it = 1; it <= kMaxIterations; ++it) {
     out.iterations = it;
@@ -120,7 +128,7 @@ WheelsetContact solve_wheelset_contact(const ContactGeometry& g, const WheelsetM
       out.converged = true;
       break;
     }
-    if (!have_jacobian || size > 0.1 * last_size) {
+    if (!have_jacobian || (last_size > 0.0 && size > 0.1 * last_size)) {
       const double steps[3] = {1e-7 * scale_n, 1e-7 * scale_n, 1e-7 * scale_a};
       for (int k = 0; k < 3; ++k) {
         Unknowns up = u;

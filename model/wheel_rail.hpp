@@ -70,11 +70,17 @@ struct WheelsetContact {
   double spin_moment = 0.0;    // about the axle, N m
   int iterations = 0;
   bool converged = false;
+  double jacobian[3][3] = {};  // of the iteration (N_L, N_R, y_ddot), for a warm start
   bool wheel_lift = false;     // a normal force came out negative
 };
 
+// With `warm`, a converged solution of a nearby state, the iteration starts from its
+// unknowns and its Jacobian. The result then depends, within the tolerance, on that
+// start: right for observations, wrong for an integrator's right-hand side (an implicit
+// integrator's difference Jacobian sees the noise: 45 % more BDF steps, measured).
 WheelsetContact solve_wheelset_contact(const ContactGeometry& geometry,
                                        const WheelsetMotion& motion,
-                                       const WheelsetLoads& loads, const WheelRailParams& p);
+                                       const WheelsetLoads& loads, const WheelRailParams& p,
+                                       const WheelsetContact* warm = nullptr);
 
 }  // namespace truckopt

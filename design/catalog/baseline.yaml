@@ -106,8 +106,13 @@ run:
   # 6 s: the trailing truck (37.2 ft behind the lead) leaves the spiral at 3.9 s; the rest
   # shows the settling in the body of the curve.
   duration: "6 s"
+  # DECIDED: 10 ms. The thesis's program kept 105 output points a run (XPRINT(12,105));
+  # 600 here. Peak forces and wear work sampled every 10 ms differ from 1 ms sampling by
+  # less than 0.02 % (bench/README.md), and each sample costs a contact solution.
   output_interval: "10 ms"
-  integrator: adaptive
+  # DECIDED: the stiff integrator, 20 times faster than the thesis's RK4 at 0.75 ms for
+  # the same peak forces, angles of attack and wear work (model/README.md, "Integrators").
+  integrator: bdf
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: "10 ms"
@@ -116,6 +121,7 @@ run:
   bdf_displacement_tolerance: 3e-6   # m or rad
   bdf_rate_tolerance: 3e-4           # m/s or rad/s
   bdf_max_step: "50 ms"
+  bdf_max_order: 2
   bdf_events: "on"                   # restart at flange onsets and track section boundaries
   # DECIDED: the thesis's DT1, DT2 are not given. The stiffest mode off the flange is the
   # longitudinal creep damping of the spin perturbation (2 r0^2 f33 / (V I_WY) = 1600/s at

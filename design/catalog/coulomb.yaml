@@ -125,10 +125,11 @@ run:
   absolute_tolerance: 1e-9
   max_step: "10 ms"
   # The stiff integrator (integrator: bdf); see model/README.md, "Integrators".
-  bdf_relative_tolerance: 1e-4
-  bdf_displacement_tolerance: 1e-7   # m or rad
-  bdf_rate_tolerance: 1e-5           # m/s or rad/s
-  bdf_max_step: "10 ms"
+  bdf_relative_tolerance: 3e-4
+  bdf_displacement_tolerance: 3e-6   # m or rad
+  bdf_rate_tolerance: 3e-4           # m/s or rad/s
+  bdf_max_step: "50 ms"
+  bdf_max_order: 2
   bdf_events: "on"                   # restart at flange onsets and track section boundaries
   # DECIDED: the thesis's DT1, DT2 are not given. The stiffest mode off the flange is the
   # longitudinal creep damping of the spin perturbation (2 r0^2 f33 / (V I_WY) = 1600/s at

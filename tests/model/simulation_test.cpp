@@ -47,6 +47,39 @@ TEST(BaselineCurveEntry, AdaptiveAndThesisRk4AgreeWithinOnePercent) {
   }
 }
 
+// The default integrator against RK4 at a third of the thesis's step (converged to 1e-5
+// relative in these metrics, bench/README.md), and what its events are for.
+TEST(BaselineCurveEntry, BdfWithFlangeEventsAgreesWithFineRk4WithinOnePercent) {
+  const BaselineRun b = run_baseline(IntegratorKind::bdf, 1e-3);
+  const BaselineRun k = run_baseline(IntegratorKind::rk4, 2.5e-4);
+  ASSERT_EQ(b.result.status, RunStatus::ok) << b.result.message;
+  ASSERT_EQ(k.result.status, RunStatus::ok) << k.result.message;
+  // Both lead wheelsets reach their flanges: one restart each, at the onset.
+  EXPECT_EQ(b.result.stats.restarts, 2);
+  EXPECT_LT(b.result.stats.rhs_evaluations * 10, k.result.stats.rhs_evaluations / 4);
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const WheelsetCurving &wb = b.summary.wheelsets[i], &wk = k.summary.wheelsets[i];
+    EXPECT_LT(relative(wb.peak_flange_force, wk.peak_flange_force), 0.01) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wb.peak_angle_of_attack, wk.peak_angle_of_attack), 0.01) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wb.wear_work, wk.wear_work), 0.01) << "wheelset " << i + 1;
+  }
+}
+
+// Without the flange-onset restarts the BDF's Newton iteration steps across the contact
+// table's jump and settles on a wrong solution that its error test does not catch.
+TEST(BaselineCurveEntry, BdfWithoutEventsMissesTheLeadFlangeForce) {
+  CurveEntryCase c = testing::catalog_case("baseline");
+  c.simulation.stiff.events = false;
+  const FreightCar car = c.make_car();
+  Workspace ws;
+  const SimulationResult r = simulate(car, car.centred_equilibrium(ws), c.simulation);
+  ASSERT_EQ(r.status, RunStatus::ok) << r.message;
+  const BaselineRun b = run_baseline(IntegratorKind::bdf, 1e-3);
+  const double off = relative(summarize_curving(r.samples).wheelsets[0].peak_flange_force,
+                              b.summary.wheelsets[0].peak_flange_force);
+  EXPECT_GT(off, 0.05);
+}
+
 TEST(BaselineCurveEntry, FixedStepRk4ConvergesAsTheStepHalves) {
   const BaselineRun r1 = run_baseline(IntegratorKind::rk4, 1e-3);
   const BaselineRun r2 = run_baseline(IntegratorKind::rk4, 5e-4);
