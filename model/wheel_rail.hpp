@@ -77,7 +77,7 @@ struct WheelsetContact {
 // With `warm`, a converged solution of a nearby state, the iteration starts from its
 // unknowns and its Jacobian. The result then depends, within the tolerance, on that
 // start: right for observations, wrong for an integrator's right-hand side (an implicit
-// integrator's difference Jacobian sees the noise: 45 % more BDF steps, measured).
+// integrator's difference Jacobian sees the noise: 58 % more BDF steps, measured).
 WheelsetContact solve_wheelset_contact(const ContactGeometry& geometry,
                                        const WheelsetMotion& motion,
                                        const WheelsetLoads& loads, const WheelRailParams& p,

@@ -13,6 +13,7 @@ packages=(
   coinor-libipopt-dev    # problems/: Ipopt
   libpagmo-dev           # problems/: multi-objective (NSGA-II, MOEA/D, NSPSO)
   libceres-dev           # problems/: calibration (Ceres Solver)
+  libsundials-dev        # model/integrators: the stiff integrator (CVODE)
   libopenmpi-dev openmpi-bin  # problems/: evaluation across machines (mpirun)
   libgtest-dev           # tests/
   libbenchmark-dev       # bench/ (opt-in: -DTRUCKOPT_BUILD_BENCH=ON)

@@ -120,10 +120,12 @@ run:
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: "10 ms"
-  # The stiff integrator (integrator: bdf); see model/README.md, "Integrators".
-  bdf_relative_tolerance: 3e-4
-  bdf_displacement_tolerance: 3e-6   # m or rad
-  bdf_rate_tolerance: 3e-4           # m/s or rad/s
+  # The stiff integrator (--integrator bdf); see model/README.md, "Integrators". DECIDED:
+  # tighter than the baseline's: at 3e-4 this case's small peak angles of attack were
+  # up to 4.6 % off RK4 at 1e-5 s; at 3e-5 within 0.6 %.
+  bdf_relative_tolerance: 3e-5
+  bdf_displacement_tolerance: 3e-7   # m or rad
+  bdf_rate_tolerance: 3e-5           # m/s or rad/s
   bdf_max_step: "50 ms"
   bdf_max_order: 2
   bdf_events: "on"                   # restart at flange onsets and track section boundaries

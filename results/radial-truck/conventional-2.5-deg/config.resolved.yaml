@@ -74,13 +74,19 @@ track:
 run:
   speed: 15.24
   duration: 6
-  output_interval: 0.001
-  integrator: adaptive
+  output_interval: 0.01
+  integrator: bdf
   rk4_step: 0.001
   thesis_off_flange_step: 0.001
   thesis_on_flange_step: 0.00025
   relative_tolerance: 1e-06
   absolute_tolerance: 1e-09
   max_step: 0.01
+  bdf_relative_tolerance: 0.0003
+  bdf_displacement_tolerance: 3e-06
+  bdf_rate_tolerance: 0.0003
+  bdf_max_step: 0.05
+  bdf_max_order: 2
+  bdf_events: on
 initial:
   state: [0, 0, 0, 0, 0.0001266351812, 3.375299066e-05, -3.375299066e-05, 0, 0, 0, 0, 0.0001266351812, 3.375299066e-05, -3.375299066e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0.0001266351812, 3.375299066e-05, -3.375299066e-05, 0, 0, 0, 0, 0.0001266351812, 3.375299066e-05, -3.375299066e-05, 0, 0, 0, 0, 0, 0]

@@ -29,8 +29,8 @@ vehicle:
     lateral_stiffness: 1459390.2937206363
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1477392.5729122336
-    bending_stiffness: 28044.511515143306
+    shear_stiffness: 1477373.6832742095
+    bending_stiffness: 28044.114786894119
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
@@ -79,6 +79,12 @@ run:
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
+  bdf_relative_tolerance: 3e-4
+  bdf_displacement_tolerance: 3e-6
+  bdf_rate_tolerance: 3e-4
+  bdf_max_step: 50 ms
+  bdf_max_order: 2
+  bdf_events: on
   rk4_step: 1 ms
   thesis_off_flange_step: 1 ms
   thesis_on_flange_step: 0.25 ms
