@@ -3,7 +3,7 @@
 // method (RK4 at 0.75 ms). Errors are relative, per wheelset, in peak flange force, peak
 // angle of attack and wear work; the worst wheelset is reported.
 //
-//   truckopt_integrator_accuracy [--reference-step 1e-5] [--repeats 5]
+//   truckopt_integrator_accuracy [--case baseline] [--reference-step 1e-5] [--repeats 5]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,11 +54,13 @@ double relative(double value, double reference) {
 int main(int argc, char** argv) {
   double reference_step = 1e-5;
   int repeats = 5;
+  std::string name = "baseline";
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--reference-step")) reference_step = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--case")) name = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--reference-step")) reference_step = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[i + 1]);
   }
-  const CurveEntryCase c = read_case(parse_yaml(catalog_yaml("baseline"), "baseline"), "baseline");
+  const CurveEntryCase c = read_case(parse_yaml(catalog_yaml(name), name), name);
   const FreightCar car = c.make_car();
   Workspace ws;
   const State x0 = car.centred_equilibrium(ws);
@@ -112,9 +114,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "reference run failed: %s\n", ref.run.message.c_str());
     return 1;
   }
-  std::printf("Baseline curve entry (%g s, output every %g ms); reference RK4 at %g s, output "
+  std::printf("Catalog case '%s' (%g s, output every %g ms); reference RK4 at %g s, output "
               "every %g ms: %.1f s, %ld rhs.\n\n",
-              c.simulation.duration, c.simulation.output_interval * 1e3, reference_step,
+              name.c_str(), c.simulation.duration, c.simulation.output_interval * 1e3, reference_step,
               ro.output_interval * 1e3, ref.seconds, ref.run.stats.rhs_evaluations);
   std::printf("| method | wall (ms) | speed-up | rhs | steps | restarts | peak flange force | peak AoA | wear work |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");

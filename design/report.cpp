@@ -41,6 +41,7 @@ std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
                      {"rejected_steps", r.stats.rejected_steps},
                      {"restarts_at_events", r.stats.restarts},
                      {"jacobians", r.stats.jacobians},
+                     {"event_evaluations", r.stats.event_evaluations},
                      {"smallest_step_s", r.stats.accepted_steps ? r.stats.smallest_step : 0.0},
                      {"largest_step_s", r.stats.largest_step}};
   j["normal_force_nonconverged_evaluations"] = r.normal_force_nonconverged;

@@ -149,7 +149,19 @@ bool FreightCar::any_wheel_on_flange(const State& x) const {
   return false;
 }
 
-void FreightCar::flange_margins(const State& x, double* out) const {
+const ConnectionElement* FreightCar::secondary_elements(int k) const {
+  const ConnectionElement* e[4] = {&params_.secondary_lateral, &params_.secondary_vertical,
+                                   &params_.warp, &params_.centreplate};
+  return e[k];
+}
+
+int FreightCar::event_count() const {
+  int friction = 0;
+  for (int k = 0; k < 4; ++k) friction += secondary_elements(k)->breakout > 0.0 ? 1 : 0;
+  return 2 * kWheelsetCount + kTruckCount * friction;
+}
+
+bool FreightCar::event_margins(double t, const State& x, Workspace& ws, double* out) const {
   const bool flexible = params_.rail_lateral_stiffness > 0.0 && params_.rail_lateral_damping > 0.0;
   // A table without a flange on one side never reaches it: a margin that stays negative.
   auto finite = [](double onset, double fallback) { return std::isfinite(onset) ? onset : fallback; };
@@ -160,9 +172,20 @@ void FreightCar::flange_margins(const State& x, double* out) const {
     const double y = x[base + layout::kWsLateral];
     const double rl = flexible ? x[base + layout::kWsRailLeft] : 0.0;
     const double rr = flexible ? x[base + layout::kWsRailRight] : 0.0;
-    out[2 * i] = (y - rl) - onset_left;
-    out[2 * i + 1] = onset_right - (y - rr);
+    *out++ = (y - rl) - onset_left;
+    *out++ = onset_right - (y - rr);
   }
+  if (event_count() == 2 * kWheelsetCount) return true;
+  // The secondary rates need the sideframes' roll from the contact table: the derivative
+  // function works them out.
+  State dx;
+  if (!derivatives(t, x, dx, ws)) return false;
+  for (int j = 0; j < kTruckCount; ++j)
+    for (int k = 0; k < 4; ++k) {
+      const ConnectionElement& e = *secondary_elements(k);
+      if (e.breakout > 0.0) *out++ = std::abs(ws.secondary_rate[j][k]) - e.band;
+    }
+  return true;
 }
 
 std::vector<double> FreightCar::track_section_times(double duration) const {
@@ -308,6 +331,7 @@ bool FreightCar::derivatives(double t, const State& x, State& dx, Workspace& ws)
       const double cp = psiT + th + relT[j].heading - psiC;
       const double vcp = vpsiT + vth + relT[j].heading_rate - vpsiC;
       const double m_centreplate = p.centreplate.force(cp, vcp);
+      ws.secondary_rate[j] = {vy_nest - vy_car, d * (vphiC - vphiS), vth, vcp};
 
       // Truck generalized forces (B.41-B.44 combined as B.45-B.47).
       truck_lateral[j] = -(f_primary[0] + f_primary[1]) + f_secondary +

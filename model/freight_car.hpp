@@ -52,6 +52,9 @@ struct Workspace {
   std::array<WheelsetContact, kWheelsetCount> contact{};
   std::array<double, kWheelsetCount> rail_left{}, rail_right{};  // rail deflections used
   std::array<double, kWheelsetCount> position{};  // s of each wheelset, m
+  // Relative rates across each truck's secondary elements (lateral, vertical, warp,
+  // centre plate), m/s or rad/s, for the friction events.
+  std::array<std::array<double, 4>, kTruckCount> secondary_rate{};
   // The last contact solution of each wheelset and what it was solved for: a
   // difference-quotient Jacobian perturbs one state at a time, and most leave most
   // wheelsets' contact inputs bit for bit unchanged.
@@ -88,12 +91,17 @@ class FreightCar {
   // judged from the effective excursions of a state; used by the thesis's step switch.
   bool any_wheel_on_flange(const State& x) const;
 
-  // Events of the non-smooth model, for integrators that stop at them.
-  // How far each wheel is past its flange onset, m: out[2i] the left wheel of wheelset i,
-  // out[2i+1] the right; negative on the tread. A sign change is a flange contact
-  // beginning or ending (the contact point jumping between tread and throat).
-  static constexpr int kFlangeEventCount = 2 * kWheelsetCount;
-  void flange_margins(const State& x, double* out) const;
+  // Events of the non-smooth model, for integrators that stop at them: functions of the
+  // state whose sign changes mark
+  //  - a flange contact beginning or ending (the contact point jumping between tread and
+  //    throat): each wheel's effective excursion past the table's flange onset, m, left
+  //    then right wheel of each wheelset, negative on the tread;
+  //  - a Coulomb element of the secondary suspension starting or ending to stick: its
+  //    relative rate's magnitude minus its band, for each truck and each element with a
+  //    breakout (lateral, vertical, warp, centre plate, in that order).
+  int event_count() const;
+  // false if the state cannot be evaluated (then `out` is not filled).
+  bool event_margins(double t, const State& x, Workspace& ws, double* out) const;
   // Times in (0, duration) at which a body (carbody, truck or wheelset centre) passes a
   // track section boundary, where the forcing's curvature terms change piece. Sorted.
   std::vector<double> track_section_times(double duration) const;
@@ -108,6 +116,8 @@ class FreightCar {
   // Rail forces on wheelset i for given rail deflections; false if off the table.
   bool wheelset_contact(int i, const State& x, double rail_left, double rail_right,
                         const WheelsetMotion& motion, WheelsetLoads loads, Workspace& ws) const;
+
+  const ConnectionElement* secondary_elements(int k) const;
 
   VehicleParams params_;
   Track track_;

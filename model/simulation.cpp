@@ -94,6 +94,7 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
 struct StiffSystem {
   const FreightCar* car;
   Workspace* ws;
+  Workspace* ws_events;  // the friction events evaluate the derivatives on their own
   static bool rhs(double t, const double* x, double* dx, void* user) {
     auto& s = *static_cast<StiffSystem*>(user);
     State xs = Eigen::Map<const State>(x), dxs;
@@ -102,8 +103,9 @@ struct StiffSystem {
     out = dxs;
     return true;
   }
-  static void flange_events(double, const double* x, double* out, void* user) {
-    static_cast<StiffSystem*>(user)->car->flange_margins(Eigen::Map<const State>(x), out);
+  static bool events(double t, const double* x, double* out, void* user) {
+    auto& s = *static_cast<StiffSystem*>(user);
+    return s.car->event_margins(t, Eigen::Map<const State>(x), *s.ws_events, out);
   }
 };
 
@@ -189,10 +191,11 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     t = dp.t();
     x = dp.x();
   } else if (opt.integrator == IntegratorKind::bdf) {
-    StiffSystem system{&car, &ws_step};
+    Workspace ws_events;
+    StiffSystem system{&car, &ws_step, &ws_events};
     Bdf bdf(kStateCount, bdf_options(opt.stiff));
     bdf.set_rhs(&StiffSystem::rhs, &system);
-    if (opt.stiff.events) bdf.set_roots(FreightCar::kFlangeEventCount, &StiffSystem::flange_events);
+    if (opt.stiff.events) bdf.set_roots(car.event_count(), &StiffSystem::events);
     std::vector<double> stops;
     if (opt.stiff.events) stops = car.track_section_times(T);
     stops.push_back(T);
@@ -223,7 +226,9 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
         break;
       }
       // A flange contact beginning or ending moves the contact point across the table's
-      // jump: the solution's derivatives jump, so the BDF history is discarded. At a track
+      // jump, and a friction element sticking or slipping changes its slope from
+      // breakout/band to zero: the solution's derivatives jump (or its Jacobian does), so
+      // the BDF history and Jacobian are discarded. At a track
       // section boundary only the superelevation's second derivative jumps (a step of
       // about 0.02 m/s^2 in the bodies' lateral forcing on the baseline): the step ends
       // exactly there and the history is kept, error control lowering the order if it

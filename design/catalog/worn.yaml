@@ -116,13 +116,13 @@ run:
   # shows the settling in the body of the curve.
   duration: "6 s"
   output_interval: "1 ms"
-  integrator: adaptive
+  integrator: bdf   # see the bdf_ tolerances below
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: "10 ms"
-  # The stiff integrator (--integrator bdf); see model/README.md, "Integrators". DECIDED:
-  # tighter than the baseline's: at 3e-4 this case's small peak angles of attack were
-  # up to 4.6 % off RK4 at 1e-5 s; at 3e-5 within 0.6 %.
+  # The stiff integrator; see model/README.md, "Integrators". DECIDED: tighter than the
+  # baseline's: at 3e-4 this case's small peak angles of attack were up to 4.6 % off RK4
+  # at 1e-5 s; at 3e-5 within 0.62 % (bench/integrator_accuracy --case).
   bdf_relative_tolerance: 3e-5
   bdf_displacement_tolerance: 3e-7   # m or rad
   bdf_rate_tolerance: 3e-5           # m/s or rad/s

@@ -86,8 +86,7 @@ struct BdfCallbacks {
   }
   static int roots(realtype t, N_Vector y, realtype* out, void* user) {
     Bdf& b = *static_cast<Bdf*>(user);
-    b.roots_(t, N_VGetArrayPointer(y), out, b.user_);
-    return 0;
+    return b.roots_(t, N_VGetArrayPointer(y), out, b.user_) ? 0 : -1;
   }
   // Difference-quotient Jacobian, one column per state (CVODE's own would do the same;
   // this one counts its right-hand sides and chooses the increments).
@@ -221,6 +220,7 @@ Bdf::Counters Bdf::current() const {
   CVodeGetNumErrTestFails(s_->cvode, &netf);
   CVodeGetNumNonlinSolvConvFails(s_->cvode, &ncf);
   CVodeGetNumJacEvals(s_->cvode, &c.jacobians);
+  if (root_count_ > 0) CVodeGetNumGEvals(s_->cvode, &c.event_evaluations);
   c.rhs = nfe + nfe_ls + jacobian_rhs_;
   c.rejected = netf + ncf;
   return c;
@@ -232,6 +232,7 @@ void Bdf::add_stats(IntegratorStats& stats) const {
   stats.accepted_steps += c.steps;
   stats.rejected_steps += c.rejected;
   stats.jacobians += c.jacobians;
+  stats.event_evaluations += c.event_evaluations;
   if (smallest_ > 0.0) stats.smallest_step = std::min(stats.smallest_step, smallest_);
   stats.largest_step = std::max(stats.largest_step, largest_);
 }

@@ -29,9 +29,10 @@ struct BdfOptions {
 class Bdf {
  public:
   // f(t, x, dxdt, user): false if x lies outside the model's domain (CVODE then retries
-  // with a shorter step). g(t, x, out, user): the root functions, out[0..roots-1].
+  // with a shorter step). g(t, x, out, user): the root functions, out[0..roots-1]; false
+  // ends the integration (failed).
   using Rhs = bool (*)(double t, const double* x, double* dxdt, void* user);
-  using Roots = void (*)(double t, const double* x, double* out, void* user);
+  using Roots = bool (*)(double t, const double* x, double* out, void* user);
 
   Bdf(int n, BdfOptions options);
   ~Bdf();
@@ -65,9 +66,10 @@ class Bdf {
  private:
   struct Sundials;  // CVODE's objects, kept out of this header
   struct Counters {
-    long rhs = 0, steps = 0, rejected = 0, jacobians = 0;
+    long rhs = 0, steps = 0, rejected = 0, jacobians = 0, event_evaluations = 0;
     Counters operator+(const Counters& o) const {
-      return {rhs + o.rhs, steps + o.steps, rejected + o.rejected, jacobians + o.jacobians};
+      return {rhs + o.rhs, steps + o.steps, rejected + o.rejected, jacobians + o.jacobians,
+              event_evaluations + o.event_evaluations};
     }
   };
   Counters current() const;  // CVODE's counters since the last (re)start

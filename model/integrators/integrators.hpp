@@ -21,6 +21,7 @@ struct IntegratorStats {
   long rejected_steps = 0;
   long restarts = 0;   // at events (stiff integrator)
   long jacobians = 0;  // Jacobians formed (stiff integrator), their rhs calls counted above
+  long event_evaluations = 0;  // of the event functions (stiff integrator)
   double smallest_step = std::numeric_limits<double>::infinity();
   double largest_step = 0.0;
   void record_step(double h) {

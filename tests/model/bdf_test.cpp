@@ -15,7 +15,10 @@ struct Stiff {
     dx[1] = -x[1];
     return true;
   }
-  static void roots(double, const double* x, double* g, void*) { g[0] = x[1] - 0.5; }
+  static bool roots(double, const double* x, double* g, void*) {
+    g[0] = x[1] - 0.5;
+    return true;
+  }
 };
 
 BdfOptions options() {

@@ -80,6 +80,32 @@ TEST(BaselineCurveEntry, BdfWithoutEventsMissesTheLeadFlangeForce) {
   EXPECT_GT(off, 0.05);
 }
 
+// The Coulomb secondary (Table 2): BDF stops at the friction elements' stick/slip
+// transitions as well as at the flange onsets, and agrees with fine RK4.
+TEST(CoulombCurveEntry, BdfStopsAtStickSlipAndAgreesWithFineRk4) {
+  CurveEntryCase c = testing::catalog_case("coulomb");
+  c.simulation.output_interval = 0.01;
+  const FreightCar car = c.make_car();
+  EXPECT_EQ(car.event_count(), 8 + 2 * 4);
+  Workspace ws;
+  const State x0 = car.centred_equilibrium(ws);
+  SimulationOptions bo = c.simulation, ro = c.simulation;
+  bo.integrator = IntegratorKind::bdf;
+  ro.integrator = IntegratorKind::rk4;
+  ro.rk4_step = 2.5e-4;
+  const SimulationResult b = simulate(car, x0, bo), k = simulate(car, x0, ro);
+  ASSERT_EQ(b.status, RunStatus::ok) << b.message;
+  ASSERT_EQ(k.status, RunStatus::ok) << k.message;
+  EXPECT_GT(b.stats.restarts, 2);  // more than the two flange onsets
+  const CurvingSummary sb = summarize_curving(b.samples), sk = summarize_curving(k.samples);
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const WheelsetCurving &wb = sb.wheelsets[i], &wk = sk.wheelsets[i];
+    EXPECT_LT(relative(wb.peak_flange_force, wk.peak_flange_force), 0.01) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wb.peak_angle_of_attack, wk.peak_angle_of_attack), 0.01) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wb.wear_work, wk.wear_work), 0.01) << "wheelset " << i + 1;
+  }
+}
+
 TEST(BaselineCurveEntry, FixedStepRk4ConvergesAsTheStepHalves) {
   const BaselineRun r1 = run_baseline(IntegratorKind::rk4, 1e-3);
   const BaselineRun r2 = run_baseline(IntegratorKind::rk4, 5e-4);
