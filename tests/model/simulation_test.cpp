@@ -34,17 +34,22 @@ BaselineRun run_baseline(IntegratorKind kind, double dt, double rtol = 1e-6) {
 
 double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-30); }
 
+// Peak flange force, peak angle of attack and wear work of every wheelset within `bound`.
+void expect_curving_agrees(const CurvingSummary& a, const CurvingSummary& b, double bound) {
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const WheelsetCurving &wa = a.wheelsets[i], &wb = b.wheelsets[i];
+    EXPECT_LT(relative(wa.peak_flange_force, wb.peak_flange_force), bound) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wa.peak_angle_of_attack, wb.peak_angle_of_attack), bound) << "wheelset " << i + 1;
+    EXPECT_LT(relative(wa.wear_work, wb.wear_work), bound) << "wheelset " << i + 1;
+  }
+}
+
 TEST(BaselineCurveEntry, AdaptiveAndThesisRk4AgreeWithinOnePercent) {
   const BaselineRun a = run_baseline(IntegratorKind::adaptive, 1e-3);
   const BaselineRun t = run_baseline(IntegratorKind::rk4_thesis, 1e-3);
   ASSERT_EQ(a.result.status, RunStatus::ok) << a.result.message;
   ASSERT_EQ(t.result.status, RunStatus::ok) << t.result.message;
-  for (int i = 0; i < kWheelsetCount; ++i) {
-    const WheelsetCurving &wa = a.summary.wheelsets[i], &wt = t.summary.wheelsets[i];
-    EXPECT_LT(relative(wt.peak_flange_force, wa.peak_flange_force), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wt.peak_angle_of_attack, wa.peak_angle_of_attack), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wt.wear_work, wa.wear_work), 0.01) << "wheelset " << i + 1;
-  }
+  expect_curving_agrees(t.summary, a.summary, 0.01);
 }
 
 // The default integrator against RK4 at a third of the thesis's step (converged to 1e-5
@@ -57,12 +62,7 @@ TEST(BaselineCurveEntry, BdfWithFlangeEventsAgreesWithFineRk4WithinOnePercent) {
   // Both lead wheelsets reach their flanges: one restart each, at the onset.
   EXPECT_EQ(b.result.stats.restarts, 2);
   EXPECT_LT(b.result.stats.rhs_evaluations * 10, k.result.stats.rhs_evaluations / 4);
-  for (int i = 0; i < kWheelsetCount; ++i) {
-    const WheelsetCurving &wb = b.summary.wheelsets[i], &wk = k.summary.wheelsets[i];
-    EXPECT_LT(relative(wb.peak_flange_force, wk.peak_flange_force), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wb.peak_angle_of_attack, wk.peak_angle_of_attack), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wb.wear_work, wk.wear_work), 0.01) << "wheelset " << i + 1;
-  }
+  expect_curving_agrees(b.summary, k.summary, 0.01);
 }
 
 // Without the flange-onset restarts the BDF's Newton iteration steps across the contact
@@ -97,13 +97,7 @@ TEST(CoulombCurveEntry, BdfStopsAtStickSlipAndAgreesWithFineRk4) {
   ASSERT_EQ(b.status, RunStatus::ok) << b.message;
   ASSERT_EQ(k.status, RunStatus::ok) << k.message;
   EXPECT_GT(b.stats.restarts, 2);  // more than the two flange onsets
-  const CurvingSummary sb = summarize_curving(b.samples), sk = summarize_curving(k.samples);
-  for (int i = 0; i < kWheelsetCount; ++i) {
-    const WheelsetCurving &wb = sb.wheelsets[i], &wk = sk.wheelsets[i];
-    EXPECT_LT(relative(wb.peak_flange_force, wk.peak_flange_force), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wb.peak_angle_of_attack, wk.peak_angle_of_attack), 0.01) << "wheelset " << i + 1;
-    EXPECT_LT(relative(wb.wear_work, wk.wear_work), 0.01) << "wheelset " << i + 1;
-  }
+  expect_curving_agrees(summarize_curving(b.samples), summarize_curving(k.samples), 0.01);
 }
 
 TEST(BaselineCurveEntry, FixedStepRk4ConvergesAsTheStepHalves) {
