@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459400.511
+    longitudinal_stiffness: 1459480.577
     longitudinal_damping: 0
-    lateral_stiffness: 2467643.327
+    lateral_stiffness: 1472607.414
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1467174.549
-    bending_stiffness: 13597.41767
+    shear_stiffness: 1468168.164
+    bending_stiffness: 13696.7468
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705
@@ -75,16 +75,16 @@ run:
   speed: 15.24
   duration: 6
   output_interval: 0.001
-  integrator: adaptive
+  integrator: bdf
   rk4_step: 0.001
   thesis_off_flange_step: 0.001
   thesis_on_flange_step: 0.00025
   relative_tolerance: 1e-06
   absolute_tolerance: 1e-09
   max_step: 0.01
-  bdf_relative_tolerance: 0.0003
-  bdf_displacement_tolerance: 3e-06
-  bdf_rate_tolerance: 0.0003
+  bdf_relative_tolerance: 3e-05
+  bdf_displacement_tolerance: 3e-07
+  bdf_rate_tolerance: 3e-05
   bdf_max_step: 0.05
   bdf_max_order: 2
   bdf_events: on

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459404.841
+    longitudinal_stiffness: 1459491.146
     longitudinal_damping: 0
-    lateral_stiffness: 344192475.9
+    lateral_stiffness: 204152211.5
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 3302986.941
-    bending_stiffness: 13559.05192
+    shear_stiffness: 4653771.196
+    bending_stiffness: 13559.3887
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705
@@ -75,16 +75,16 @@ run:
   speed: 15.24
   duration: 6
   output_interval: 0.001
-  integrator: adaptive
+  integrator: bdf
   rk4_step: 0.001
   thesis_off_flange_step: 0.001
   thesis_on_flange_step: 0.00025
   relative_tolerance: 1e-06
   absolute_tolerance: 1e-09
   max_step: 0.01
-  bdf_relative_tolerance: 0.0003
-  bdf_displacement_tolerance: 3e-06
-  bdf_rate_tolerance: 0.0003
+  bdf_relative_tolerance: 3e-05
+  bdf_displacement_tolerance: 3e-07
+  bdf_rate_tolerance: 3e-05
   bdf_max_step: 0.05
   bdf_max_order: 2
   bdf_events: on

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459413.010822681
+    longitudinal_stiffness: 1459562.1058990397
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 481372314.6662637
+    lateral_stiffness: 183794797.93666917
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 136362841.92011347
-    bending_stiffness: 13570.457283691478
+    shear_stiffness: 145172988.65015289
+    bending_stiffness: 13568.77151464425
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
@@ -75,13 +75,13 @@ run:
   cant_deficiency: 0 deg
   duration: 6 s
   output_interval: 1 ms
-  integrator: adaptive
+  integrator: bdf
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-4
-  bdf_displacement_tolerance: 3e-6
-  bdf_rate_tolerance: 3e-4
+  bdf_relative_tolerance: 3e-5
+  bdf_displacement_tolerance: 3e-7
+  bdf_rate_tolerance: 3e-5
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on

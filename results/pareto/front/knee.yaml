@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459404.8407837118
+    longitudinal_stiffness: 1459491.1462381424
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 344192475.89032412
+    lateral_stiffness: 204152211.46424967
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 3302986.9412380341
-    bending_stiffness: 13559.051916440983
+    shear_stiffness: 4653771.1964455983
+    bending_stiffness: 13559.388704703239
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
@@ -75,13 +75,13 @@ run:
   cant_deficiency: 0 deg
   duration: 6 s
   output_interval: 1 ms
-  integrator: adaptive
+  integrator: bdf
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-4
-  bdf_displacement_tolerance: 3e-6
-  bdf_rate_tolerance: 3e-4
+  bdf_relative_tolerance: 3e-5
+  bdf_displacement_tolerance: 3e-7
+  bdf_rate_tolerance: 3e-5
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on

@@ -26,11 +26,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 1459390.294
+    lateral_stiffness: 2623651.191
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1477373.683
-    bending_stiffness: 28044.11479
+    shear_stiffness: 1460151.596
+    bending_stiffness: 43181.0266
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705
@@ -75,16 +75,16 @@ run:
   speed: 15.24
   duration: 6
   output_interval: 0.001
-  integrator: adaptive
+  integrator: bdf
   rk4_step: 0.001
   thesis_off_flange_step: 0.001
   thesis_on_flange_step: 0.00025
   relative_tolerance: 1e-06
   absolute_tolerance: 1e-09
   max_step: 0.01
-  bdf_relative_tolerance: 0.0003
-  bdf_displacement_tolerance: 3e-06
-  bdf_rate_tolerance: 0.0003
+  bdf_relative_tolerance: 3e-05
+  bdf_displacement_tolerance: 3e-07
+  bdf_rate_tolerance: 3e-05
   bdf_max_step: 0.05
   bdf_max_order: 2
   bdf_events: on

@@ -26,11 +26,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 1459390.2937206363
+    lateral_stiffness: 2623651.191368252
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1477373.6832742095
-    bending_stiffness: 28044.114786894119
+    shear_stiffness: 1460151.5961540279
+    bending_stiffness: 43181.02659841776
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
@@ -75,13 +75,13 @@ run:
   cant_deficiency: 0 deg
   duration: 6 s
   output_interval: 1 ms
-  integrator: adaptive
+  integrator: bdf
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-4
-  bdf_displacement_tolerance: 3e-6
-  bdf_rate_tolerance: 3e-4
+  bdf_relative_tolerance: 3e-5
+  bdf_displacement_tolerance: 3e-7
+  bdf_rate_tolerance: 3e-5
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on
