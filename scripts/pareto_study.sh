@@ -3,7 +3,7 @@
 # truck's design space (results/pareto/study.yaml), then the knee, the two extremes and the
 # conventional truck each through the curve entry and the stability analysis, so that the
 # README can say what each looks like. Run from the repository root after building (about
-# six minutes on two cores). With MPI: TRUCKOPT_LAUNCH="mpirun -np 2" and threads=1.
+# three minutes on two cores). With MPI: TRUCKOPT_LAUNCH="mpirun -np 2" and threads=1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${TRUCKOPT_EXE:-./build/bin/truckopt}
