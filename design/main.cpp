@@ -17,6 +17,7 @@
 #include "run_directory.hpp"
 #include "report.hpp"
 #include "simulate_command.hpp"
+#include "sweep_command.hpp"
 #include "synth_command.hpp"
 
 int main(int argc, char** argv) {
@@ -75,10 +76,12 @@ int main(int argc, char** argv) {
     c->add_flag("--no-figures", a.no_figures, "skip the gnuplot figures");
     return c;
   };
-  truckopt::StudyArgs op, pa, ca;
+  truckopt::StudyArgs op, pa, ca, sw;
   CLI::App* optimize = study_command("optimize", "Search a truck design over a scenario set", op, true);
   CLI::App* pareto = study_command(
       "pareto", "The front of a trade-off (critical speed against curving) over a design space", pa, true);
+  CLI::App* sweep = study_command(
+      "study", "A parameter sweep: a case over a list or grid of settings, in parallel", sw, false);
   CLI::App* calibrate =
       study_command("calibrate", "Fit friction (or any) parameters to reference traces with Ceres", ca, false);
 
@@ -121,5 +124,6 @@ int main(int argc, char** argv) {
   if (*pareto) return truckopt::run_pareto(pa);
   if (*synth) return truckopt::run_synth(sy);
   if (*calibrate) return truckopt::run_calibrate(ca);
+  if (*sweep) return truckopt::run_sweep(sw);
   return truckopt::run_simulate(sim);
 }

@@ -4,6 +4,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -32,6 +33,12 @@ class Section {
   }
 
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  // The mapping's keys in the order written.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k;
+    for (const auto& kv : node_) k.push_back(kv.first.as<std::string>());
+    return k;
+  }
 
   double quantity(const std::string& key, Dimension d, Bound bound) {
     const YAML::Node v = get(key);

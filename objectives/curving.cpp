@@ -16,6 +16,11 @@ CurvingSummary summarize_curving(const std::vector<Observation>& samples) {
           std::max({c.peak_flange_force, w.left.flange_force, w.right.flange_force});
       c.peak_angle_of_attack = std::max(c.peak_angle_of_attack, std::abs(w.angle_of_attack));
       c.peak_l_over_v = std::max({c.peak_l_over_v, w.left.l_over_v, w.right.l_over_v});
+      c.peak_lateral = std::max(c.peak_lateral, std::abs(w.lateral));
+      // Each wheel's lateral_force points inward; their difference is what the wheelset
+      // puts into the track (positive outward of a right-hand curve: toward the left rail).
+      c.peak_net_lateral_force = std::max(c.peak_net_lateral_force,
+                                          std::abs(w.left.lateral_force - w.right.lateral_force));
       if (!c.first_flange_contact && (w.left.on_flange || w.right.on_flange))
         c.first_flange_contact = o.time;
       if (k > 0) {

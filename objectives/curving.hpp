@@ -15,6 +15,8 @@ struct WheelsetCurving {
   double peak_angle_of_attack = 0.0;  // rad, largest |psi_W|
   double peak_l_over_v = 0.0;      // largest L/V of either wheel (positive: pushing its rail out)
   double wear_work = 0.0;          // J, wear number integrated over the distance travelled
+  double peak_lateral = 0.0;       // m, largest |y_W| (lateral excursion from the centreline)
+  double peak_net_lateral_force = 0.0;  // N, largest |lateral force of both wheels together|
   std::optional<double> first_flange_contact;  // s, first sample with a wheel on its flange
 };
 
