@@ -42,6 +42,7 @@ const std::vector<Metric>& metrics() {
     std::vector<Metric> v;
     const std::pair<const char*, double (*)(const CurvingSummary&, int)> per_wheelset[] = {
         {"peak_flange_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_flange_force; }},
+        {"peak_wheel_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_wheel_lateral_force; }},
         {"peak_net_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_net_lateral_force; }},
         {"peak_aoa_rad", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_angle_of_attack; }},
         {"peak_lateral_m", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_lateral; }},
@@ -301,7 +302,7 @@ std::string history_csv(const Sweep& s, const std::vector<PointResult>& results,
 
 std::string plots_script(const Sweep& s, std::vector<std::string>& figures) {
   std::string g = "set terminal pngcairo size 900,560 noenhanced\nset datafile separator ','\n"
-                  "set grid\nset key outside right top\n";
+                  "set grid\nset key below\nset format x '%g'\n";
   const int metric_base = 2 + 2 * static_cast<int>(s.keys.size()) + 1;  // first metric column
   for (std::size_t n = 0; n < s.plots.size(); ++n) {
     const SweepPlot& p = s.plots[n];
@@ -344,13 +345,20 @@ std::string plots_script(const Sweep& s, std::vector<std::string>& figures) {
     g += fmt::format("set title '{}'\nset xlabel '{}{}'\nset ylabel '{}'\n", s.name, p.x,
                      numeric && !unit.empty() ? " (" + unit + ")" : "",
                      p.y.size() == 1 ? p.y[0] : std::string("value (SI)"));
+    // Points whose run stopped early (off the contact table, ...) are drawn apart: their
+    // peaks are only up to the stop.
+    const int status_col = metric_base - 1;
     std::string plot = "plot ";
     for (std::size_t k = 0; k < p.y.size(); ++k) {
       int col = metric_base;
       while (sweep_metric_columns()[static_cast<std::size_t>(col - metric_base)] != p.y[k]) ++col;
-      plot += fmt::format("{}'points.csv' using {}:{}{} with linespoints lw 2 pt 7 title '{}'",
-                          k ? ", " : "", numeric ? std::to_string(number_col) : "0", col,
-                          numeric ? "" : fmt::format(":xticlabels({})", value_col), p.y[k]);
+      const std::string x = numeric ? std::to_string(number_col) : "0";
+      const std::string ticks = numeric ? "" : fmt::format(":xticlabels({})", value_col);
+      plot += fmt::format(
+          "{}'points.csv' using {}:(strcol({}) eq 'ok' ? column({}) : NaN){} with linespoints lw 2 "
+          "pt 7 lc {} title '{}', 'points.csv' using {}:(strcol({}) eq 'ok' ? NaN : column({})) "
+          "with points pt 6 ps 2 lc {} title '{} (run stopped early)'",
+          k ? ", " : "", x, status_col, col, ticks, k + 1, p.y[k], x, status_col, col, k + 1, p.y[k]);
     }
     g += plot + "\n";
   }

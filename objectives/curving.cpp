@@ -17,6 +17,8 @@ CurvingSummary summarize_curving(const std::vector<Observation>& samples) {
       c.peak_angle_of_attack = std::max(c.peak_angle_of_attack, std::abs(w.angle_of_attack));
       c.peak_l_over_v = std::max({c.peak_l_over_v, w.left.l_over_v, w.right.l_over_v});
       c.peak_lateral = std::max(c.peak_lateral, std::abs(w.lateral));
+      c.peak_wheel_lateral_force =
+          std::max({c.peak_wheel_lateral_force, w.left.lateral_force, w.right.lateral_force});
       // Each wheel's lateral_force points inward; their difference is what the wheelset
       // puts into the track (positive outward of a right-hand curve: toward the left rail).
       c.peak_net_lateral_force = std::max(c.peak_net_lateral_force,

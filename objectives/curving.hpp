@@ -17,6 +17,9 @@ struct WheelsetCurving {
   double wear_work = 0.0;          // J, wear number integrated over the distance travelled
   double peak_lateral = 0.0;       // m, largest |y_W| (lateral excursion from the centreline)
   double peak_net_lateral_force = 0.0;  // N, largest |lateral force of both wheels together|
+  // N, largest lateral force one wheel puts on its rail, pushing it out: the flange's
+  // normal force net of the creep force on the same wheel (the L of L/V)
+  double peak_wheel_lateral_force = 0.0;
   std::optional<double> first_flange_contact;  // s, first sample with a wheel on its flange
 };
 

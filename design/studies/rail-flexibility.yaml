@@ -1,6 +1,9 @@
-# The 5 degree curve at its balancing speed of 50 ft/s: peak net lateral force of the lead
-# wheelset against the rail's lateral stiffness k_T, rigid rails included (k_T = 0 means
-# rigid in the case format).
+# The 5 degree curve at its balancing speed of 50 ft/s: peak net lateral flange force of
+# the lead wheelset against the rail's lateral stiffness k_T, rigid rails included (k_T = 0
+# means rigid in the case format). DECIDED: "net lateral flange force" is the lateral force
+# the flanging wheel puts on its rail, the flange's normal force net of the creep force on
+# the same wheel (the L of L/V, ws1_peak_wheel_lateral_force_N); the wheelset's net, both
+# wheels together, is ws1_peak_net_lateral_force_N.
 #
 # The rail model (model/README.md): each rail under each wheelset is massless, a spring
 # k_T and a damper b_T to ground, loaded by its wheel's lateral force. DECIDED: a massless
@@ -18,6 +21,7 @@ list:
   vehicle.wheel_rail.rail_lateral_damping: ["0 lbf*s/ft", "2713 lbf*s/ft", "3837 lbf*s/ft", "5426 lbf*s/ft", "6646 lbf*s/ft", "9399 lbf*s/ft", "13292 lbf*s/ft", "18798 lbf*s/ft"]
 keep: [ws1_flange_force_left]
 plots:
-  - {x: vehicle.wheel_rail.rail_lateral_stiffness, y: [ws1_peak_net_lateral_force_N, ws1_peak_flange_force_N]}
+  - {x: vehicle.wheel_rail.rail_lateral_stiffness, y: [ws1_peak_wheel_lateral_force_N, ws1_peak_flange_force_N]}
+  - {x: vehicle.wheel_rail.rail_lateral_stiffness, y: [ws1_peak_net_lateral_force_N]}
   - {history: ws1_flange_force_left}
 threads: 2
