@@ -37,6 +37,7 @@ add_library(truckopt_design
   run_directory.cpp
   simulate_command.cpp
   stability_command.cpp
+  html_report.cpp
   sweep_command.cpp
   synth_command.cpp
   trace_io.cpp

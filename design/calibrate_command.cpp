@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 #include "study.hpp"
 #include "trace_io.hpp"
@@ -227,6 +228,7 @@ int run_calibrate(const CalibrateArgs& a) {
                                  : fmt::format("  {}: {:.6g} -> {:.6g}, UNDETERMINED ({})\n", p.name, p.initial,
                                                p.fitted, p.why_undetermined));
     for (const std::string& w : r.warnings) std::cerr << "truckopt: warning: " << w << "\n";
+    write_html_report(dir.path());
     std::cout << "  results in " << dir.path() << "\n";
     return 0;
   } catch (const std::exception& e) {

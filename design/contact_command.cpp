@@ -9,6 +9,7 @@
 #include "conicity.hpp"
 #include "profile_io.hpp"
 #include "profile_table.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 
 namespace truckopt {
@@ -132,6 +133,7 @@ int run_contact(const ContactArgs& a) {
     s["generation_time_s"] = pt.generation_time;
     dir.write("summary.json", s.dump(2) + "\n");
     if (!a.no_figures) plot(dir);
+    write_html_report(dir.path());
     std::cout << fmt::format("{} rows over [{:.2f}, {:.2f}] mm in {:.3f} s (ends: {}); "
                              "flange onset {:.2f} / {:.2f} mm; results in {}\n",
                              pt.table.data.y.size(), 1000 * table.y_min(), 1000 * table.y_max(),

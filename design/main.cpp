@@ -8,6 +8,7 @@
 
 #include "catalog.hpp"
 #include "contact_command.hpp"
+#include "html_report.hpp"
 #include "mpi_evaluation.hpp"
 #include "calibrate_command.hpp"
 #include "optimize_command.hpp"
@@ -96,6 +97,10 @@ int main(int argc, char** argv) {
   synth->add_option("--every", sy.every, "sample interval, s (default 0.01)");
   synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
+  CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");
+  std::string report_dir;
+  report->add_option("run", report_dir, "run folder")->required();
+
   CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
   std::string entry;
   cat->add_option("name", entry, "case to print (baseline, coulomb, radial)");
@@ -118,6 +123,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (*report) return truckopt::run_report(report_dir);
   if (*contact) return truckopt::run_contact(con);
   if (*stability) return truckopt::run_stability(st);
   if (*optimize) return truckopt::run_optimize(op);

@@ -14,6 +14,7 @@
 #include "ipopt_solver.hpp"
 #include "mpi_evaluation.hpp"
 #include "nlopt_solver.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 #include "study.hpp"
 
@@ -151,6 +152,7 @@ int run_optimize(const OptimizeArgs& a) {
     dir.write("history.csv", progress.history_csv());
     dir.write("before_after.csv", before_after_csv(s, s.setup->space.apply(s.setup->base, r.x)));
     if (!a.no_figures) dir.draw(kPlots, {"convergence.png", "before_after.png"});
+    write_html_report(dir.path());
     std::cout << fmt::format("{}: objective {:.6g} -> {:.6g} ({} evaluations computed, {} reused); "
                              "results in {}\n",
                              s.name, baseline, r.f, cached.computed(), cached.reused(), dir.path());

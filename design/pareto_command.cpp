@@ -12,6 +12,7 @@
 #include "config.hpp"
 #include "evaluation_db.hpp"
 #include "mpi_evaluation.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 #include "study.hpp"
 
@@ -213,6 +214,7 @@ int run_pareto(const ParetoArgs& a) {
     dir.write("marked.csv", marked_csv);
     dir.write("summary.json", j.dump(2) + "\n");
     if (!a.no_figures) dir.draw(plot_script(s), {"front.png", "hypervolume.png"});
+    write_html_report(dir.path());
     std::cout << fmt::format("{}: {} non-dominated designs, hypervolume {:.6g} ({} evaluations computed, {} reused, "
                              "{} rank(s)); results in {}\n",
                              s.name, front.f.size(), front.hypervolume.back(), cached.computed(), cached.reused(),

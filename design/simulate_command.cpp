@@ -8,6 +8,7 @@
 #include "config.hpp"
 #include "curving.hpp"
 #include "report.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 #include "simulation.hpp"
 
@@ -68,6 +69,7 @@ int run_simulate(const SimulateArgs& args) {
           "wear work {:9.1f} J\n",
           i + 1, w.peak_flange_force, 1000 * w.peak_angle_of_attack, w.peak_l_over_v, w.wear_work);
     }
+    write_html_report(dir.path());
     std::cout << "  results in " << dir.path() << "\n";
     return r.status == RunStatus::ok ? 0 : 1;
   } catch (const std::exception& e) {  // contact tables built from files, output folders

@@ -9,6 +9,7 @@
 
 #include "config.hpp"
 #include "critical_speed.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 
 namespace truckopt {
@@ -138,6 +139,7 @@ int run_stability(const StabilityArgs& a) {
     }
     dir.write("summary.json", s.dump(2) + "\n");
     if (!a.no_figures && a.method != "nonlinear") plot(dir);
+    write_html_report(dir.path());
     std::cout << report << "\n  results in " << dir.path() << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -14,6 +14,7 @@
 #include "config.hpp"
 #include "curving.hpp"
 #include "parallel.hpp"
+#include "html_report.hpp"
 #include "run_directory.hpp"
 #include "simulation.hpp"
 #include "study.hpp"
@@ -428,6 +429,7 @@ int run_sweep(const StudyArgs& args) {
       const std::string script = plots_script(s, figures);
       dir.draw(script, figures);
     }
+    write_html_report(dir.path());
     std::cout << fmt::format("{}: {} points", s.name, s.points.size()) << "\n  results in "
               << dir.path() << "\n";
   } catch (const std::exception& e) {

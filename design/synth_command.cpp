@@ -1,3 +1,4 @@
+#include "html_report.hpp"
 #include "synth_command.hpp"
 
 #include <cmath>
@@ -72,6 +73,7 @@ int run_synth(const SynthArgs& a) {
     j["samples"] = t.abscissa.size();
     j["channels"] = per;
     dir.write("synth.json", j.dump(2) + "\n");
+    write_html_report(dir.path());
     std::cout << fmt::format("{}: {} channels x {} samples with {:.3g} x RMS noise; results in {}\n", c.name,
                              chosen.size(), t.abscissa.size(), a.noise, dir.path());
     return r.status == RunStatus::ok ? 0 : 1;

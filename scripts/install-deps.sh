@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev       # bench/ (opt-in: -DTRUCKOPT_BUILD_BENCH=ON)
   gnuplot-nox            # design/: figures
   jq                     # scripts/: reading summary.json in the study scripts
+  chromium               # tests/: report.html checked in headless Chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -14,3 +14,9 @@ for study in baseline-curve-entry spiral-length degree-of-curve rail-flexibility
   # row in points.csv says so.
   fresh "$study" "$exe" study "design/studies/$study.yaml"
 done
+# A screenshot of the baseline study's report page, for the README (needs chromium).
+if command -v chromium > /dev/null; then
+  chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,1800 \
+    --screenshot="$out/report-screenshot.png" \
+    "file://$PWD/$out/baseline-curve-entry/report.html" > /dev/null 2>&1
+fi

@@ -34,3 +34,10 @@ if(TARGET truckopt AND MPIRUN)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_fronts.sh $<TARGET_FILE:truckopt>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/pareto_small.yaml)
 endif()
+
+# report.html in headless Chromium (tests/report_chromium.sh).
+find_program(CHROMIUM chromium)
+if(TARGET truckopt AND CHROMIUM)
+  add_test(NAME Report.OpensInHeadlessChromiumWithItsKeyNumbers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_chromium.sh $<TARGET_FILE:truckopt> ${CHROMIUM})
+endif()
