@@ -38,9 +38,9 @@ vehicle:
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
     lateral_breakout: 4079.0192211938775
-    vertical_breakout: 15580.00382389574
-    warp_breakout: 6355.9942088056205
-    centreplate_breakout: 817.93237162886794
+    vertical_breakout: 15596.400920057367
+    warp_breakout: 6356.1920978597436
+    centreplate_breakout: 817.31462995063032
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s
@@ -83,6 +83,12 @@ run:
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
+  bdf_relative_tolerance: 3e-4
+  bdf_displacement_tolerance: 3e-6
+  bdf_rate_tolerance: 3e-4
+  bdf_max_step: 50 ms
+  bdf_max_order: 2
+  bdf_events: on
   rk4_step: 1 ms
   thesis_off_flange_step: 1 ms
   thesis_on_flange_step: 0.25 ms

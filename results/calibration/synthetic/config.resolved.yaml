@@ -86,3 +86,9 @@ run:
   relative_tolerance: 1e-06
   absolute_tolerance: 1e-09
   max_step: 0.01
+  bdf_relative_tolerance: 0.0003
+  bdf_displacement_tolerance: 3e-06
+  bdf_rate_tolerance: 0.0003
+  bdf_max_step: 0.05
+  bdf_max_order: 2
+  bdf_events: on
