@@ -38,6 +38,7 @@ add_library(truckopt_design
   simulate_command.cpp
   stability_command.cpp
   html_report.cpp
+  interrupt.cpp
   sweep_command.cpp
   synth_command.cpp
   trace_io.cpp

@@ -28,7 +28,13 @@ std::string EvaluationDatabase::key(const std::vector<double>& v) {
 EvaluationDatabase::EvaluationDatabase(const std::string& path) : path_(path) {
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
     throw std::runtime_error(path + ": cannot open the evaluation database");
+  // Write-ahead logging: each evaluation is its own transaction, on disk when record()
+  // returns, and a process killed mid-write leaves the database as of its last commit
+  // (the WAL is replayed or dropped on the next open). NORMAL syncing is safe against a
+  // killed process, the failure this guards; FULL would add an fsync per evaluation
+  // against power loss.
   const char* schema =
+      "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA busy_timeout=5000;"
       "CREATE TABLE IF NOT EXISTS evaluations (id INTEGER PRIMARY KEY, x TEXT UNIQUE NOT NULL,"
       " fitness TEXT NOT NULL, wall_time_s REAL, details TEXT, finished TEXT DEFAULT "
       "CURRENT_TIMESTAMP)";

@@ -1,3 +1,4 @@
+#include "interrupt.hpp"
 #include "optimize_command.hpp"
 
 #include <chrono>
@@ -115,6 +116,7 @@ int run_optimize(const OptimizeArgs& a) {
     const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "optimize");
     const auto db = open_evaluations(dir.path(), a.resume);
+    resume_on_interrupt(resume_command("optimize", a, dir.path()));
     CachedProblem cached(spread, db);
     const Progress progress(cached);
     const std::vector<double> x0 = s.setup->space.baseline_unit();

@@ -1,3 +1,4 @@
+#include "interrupt.hpp"
 #include "pareto_command.hpp"
 
 #include <chrono>
@@ -151,6 +152,7 @@ int run_pareto(const ParetoArgs& a) {
     const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "pareto");
     const auto db = open_evaluations(dir.path(), a.resume);
+    resume_on_interrupt(resume_command("pareto", a, dir.path()));
     CachedProblem cached(spread, db);
     const std::vector<double> baseline = cached.fitness(s.setup->space.baseline_unit());
 

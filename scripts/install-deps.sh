@@ -9,6 +9,7 @@ packages=(
   libfmt-dev             # design/: formatting
   nlohmann-json3-dev     # design/: summary.json
   libsqlite3-dev         # design/: evaluation database
+  sqlite3                # tests/: the killed-and-resumed optimisation reads the database
   libnlopt-cxx-dev       # problems/: NLopt
   coinor-libipopt-dev    # problems/: Ipopt
   libpagmo-dev           # problems/: multi-objective (NSGA-II, MOEA/D, NSPSO)

@@ -41,3 +41,10 @@ if(TARGET truckopt AND CHROMIUM)
   add_test(NAME Report.OpensInHeadlessChromiumWithItsKeyNumbers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_chromium.sh $<TARGET_FILE:truckopt> ${CHROMIUM})
 endif()
+
+# A killed optimisation resumes with no finished evaluation lost (tests/kill_resume.sh).
+find_program(SQLITE3 sqlite3)
+if(TARGET truckopt AND SQLITE3)
+  add_test(NAME Durability.KilledOptimisationResumesWithNothingLost
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:truckopt>)
+endif()
