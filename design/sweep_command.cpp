@@ -1,6 +1,7 @@
 #include "sweep_command.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "catalog.hpp"
 #include "channels.hpp"
 #include "config.hpp"
 #include "curving.hpp"
@@ -32,6 +34,18 @@ std::string SweepPoint::label() const {
 }
 
 namespace {
+
+bool case_exists(const std::string& name) {
+  for (const CatalogEntry& e : catalog())
+    if (e.name == name) return true;
+  return std::filesystem::is_regular_file(name);
+}
+
+std::string catalog_names() {
+  std::string n;
+  for (const CatalogEntry& e : catalog()) n += std::string(n.empty() ? "" : ", ") + e.name;
+  return n;
+}
 
 struct Metric {
   std::string column;
@@ -136,6 +150,8 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   s.source = path;
   s.name = root.text("name");
   s.base = root.text_or("base", "baseline");
+  if (root.has("base") && !case_exists(s.base))
+    root.fail("base", doc["base"], "expected a catalog case (" + catalog_names() + ") or a case file");
   if (root.has("set")) {
     const YAML::Node set = root.raw("set");
     if (!set.IsMap()) root.fail("set", set, "expected a mapping of key: value");
@@ -151,6 +167,11 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   for (const std::string& key : values.keys()) {
     s.keys.push_back(key);
     columns.push_back(read_values(values, key));
+    if (key == "base")
+      for (std::size_t i = 0; i < columns.back().size(); ++i)
+        if (!case_exists(columns.back()[i]))
+          values.fail(key, doc[grid ? "grid" : "list"][key][i],
+                      "expected a catalog case (" + catalog_names() + ") or a case file");
   }
   if (s.keys.empty()) root.fail(grid ? "grid" : "list", doc[grid ? "grid" : "list"], "expected at least one key");
   if (grid) {

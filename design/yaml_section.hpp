@@ -2,6 +2,7 @@
 // line and key, and every key not read rejected (ConfigError, see config.hpp).
 #pragma once
 
+#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,11 +14,11 @@
 
 namespace truckopt {
 
-// "FILE:LINE" of a node, or "FILE: (--set)" for one an override created.
+// "FILE:LINE:COLUMN" of a node, or "FILE: (--set)" for one an override created.
 inline std::string where(const std::string& source, const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
   if (m.line < 0) return source + ": (--set)";
-  return source + ":" + std::to_string(m.line + 1);
+  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
 enum class Bound { any, non_negative, positive };
@@ -30,6 +31,13 @@ class Section {
       : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
     if (!node_.IsMap())
       throw ConfigError(where(source_, node_) + ": key '" + path_ + "': expected a mapping");
+    // YAML lets a later duplicate win silently; a case file must not.
+    std::set<std::string> seen;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second)
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': given twice");
+    }
   }
 
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
@@ -76,9 +84,30 @@ class Section {
   void finish() const {
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
-      if (!used_.count(k))
-        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key");
+      if (!used_.count(k)) {
+        std::string best;
+        for (const std::string& u : used_)
+          if (!node_[u] && edit_distance(k, u) <= 3 && (best.empty() || edit_distance(k, u) < edit_distance(k, best)))
+            best = u;
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" +
+                          (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+      }
     }
+  }
+  // Levenshtein distance, for suggesting the key meant.
+  static std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> d(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = d[0];
+      d[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = d[j];
+        d[j] = std::min({d[j] + 1, d[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = up;
+      }
+    }
+    return d[b.size()];
   }
 
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -88,7 +117,16 @@ class Section {
   YAML::Node get(const std::string& key) {
     used_.insert(key);
     const YAML::Node v = node_[key];
-    if (!v) throw ConfigError(where(source_, node_) + ": key '" + full(key) + "': missing");
+    if (!v) {
+      // A missing key is often a misspelt one: name the misspelling, where it is.
+      for (const auto& kv : node_) {
+        const std::string k = kv.first.as<std::string>();
+        if (!used_.count(k) && edit_distance(k, key) <= 2)
+          throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key (did you mean '" +
+                            key + "'?)");
+      }
+      throw ConfigError(where(source_, node_) + ": key '" + full(key) + "': missing");
+    }
     return v;
   }
 
@@ -98,7 +136,11 @@ class Section {
     try {
       x = parse_quantity(v.Scalar(), d);
     } catch (const std::invalid_argument& e) {
-      fail(key, v, std::string(e.what()) + " (expected " + describe(d) + ")");
+      // The parser's message already quotes the text.
+      const std::string what = e.what();
+      const std::string got = what.find(v.Scalar()) == std::string::npos ? ", got '" + v.Scalar() + "'" : "";
+      throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + what + " (expected " +
+                        describe(d) + ")" + got);
     }
     if (bound == Bound::positive && !(x > 0.0)) fail(key, v, "must be positive");
     if (bound == Bound::non_negative && !(x >= 0.0)) fail(key, v, "must not be negative");

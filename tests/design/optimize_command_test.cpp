@@ -114,7 +114,7 @@ TEST(OptimizeCommand, UnknownStudyKeyIsRejectedWithItsLine) {
   EXPECT_EQ(run_optimize(a), 2);
   const std::string err = testing::internal::GetCapturedStderr();
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("solvr"), '\n'));
-  EXPECT_NE(err.find(study + ":" + std::to_string(line) + ": key 'solvr': unknown key"), std::string::npos) << err;
+  EXPECT_NE(err.find(study + ":" + std::to_string(line) + ":1: key 'solvr': unknown key"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -1,0 +1,2 @@
+name: bad study
+base: baseline

@@ -1,0 +1,5 @@
+name: bad study
+base: nosuchcase
+set: {run.duration: "1 s"}
+grid:
+  track.spiral_length: ["50 ft", "150 ft"]

@@ -1,0 +1,7 @@
+name: bad study
+base: baseline
+set: {run.duration: "1 s"}
+grid:
+  track.spiral_length: ["50 ft", "150 ft"]
+plots:
+  - {x: track.spiral_length, y: [flange]}

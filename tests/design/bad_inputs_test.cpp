@@ -1,0 +1,97 @@
+// The corpus of malformed inputs (tests/data/bad, listed with their errors in MANIFEST):
+// every one is refused with exit code 2, one error line naming its file (line, column and
+// key where the format has them), and no output folder (the hardening issue's check).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "config.hpp"
+#include "contact_command.hpp"
+#include "optimize_command.hpp"
+#include "simulate_command.hpp"
+#include "sweep_command.hpp"
+#include "trace_io.hpp"
+
+namespace truckopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  std::string file, expected;
+};
+
+std::vector<BadInput> manifest() {
+  std::vector<BadInput> v;
+  std::ifstream in("tests/data/bad/MANIFEST");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    v.push_back({line.substr(0, tab), line.substr(tab + 1)});
+  }
+  return v;
+}
+
+// Runs the command that reads `file`; returns its exit code and what it printed on stderr.
+int refuse(const std::string& file, const fs::path& out, std::string& err) {
+  const std::string path = "tests/data/bad/" + file;
+  ::testing::internal::CaptureStderr();
+  int rc = 0;
+  if (file.rfind("case-", 0) == 0) {
+    SimulateArgs a;
+    a.file = path;
+    a.out = out.string();
+    a.no_figures = true;
+    rc = run_simulate(a);
+  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0) {
+    StudyArgs a;
+    a.study = path;
+    a.out = out.string();
+    a.no_figures = true;
+    rc = file[0] == 's' ? run_sweep(a) : run_optimize(a);
+  } else if (file.rfind("profile-", 0) == 0) {
+    ContactArgs a;
+    a.wheel = path;
+    a.rail = "../shared/data/profiles/MBench_UIC60_v3.prr";
+    a.preset = "manchester";
+    a.out = out.string();
+    a.no_figures = true;
+    rc = run_contact(a);
+  } else {  // a reference trace
+    try {
+      read_trace(path);
+    } catch (const ConfigError& e) {
+      std::cerr << "truckopt: " << e.what() << "\n";
+      rc = 2;
+    }
+  }
+  err = ::testing::internal::GetCapturedStderr();
+  return rc;
+}
+
+TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
+  const std::vector<BadInput> corpus = manifest();
+  ASSERT_GE(corpus.size(), 40u);
+  std::size_t listed = 0;
+  for (const auto& e : fs::directory_iterator("tests/data/bad")) listed += e.path().filename() != "MANIFEST";
+  EXPECT_EQ(listed, corpus.size()) << "every file of tests/data/bad is in MANIFEST";
+  const fs::path out = fs::temp_directory_path() / "truckopt_bad_input";
+  for (const BadInput& b : corpus) {
+    SCOPED_TRACE(b.file);
+    if (b.file.rfind("profile-", 0) == 0 && !fs::exists("../shared/data/profiles")) continue;
+    fs::remove_all(out);
+    std::string err;
+    EXPECT_EQ(refuse(b.file, out, err), 2);
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;  // one line
+    EXPECT_NE(err.find(b.file), std::string::npos) << err;
+    EXPECT_NE(err.find(b.expected), std::string::npos) << "expected: " << b.expected << "\n got: " << err;
+    EXPECT_FALSE(fs::exists(out)) << "an output folder was left behind";
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace truckopt
