@@ -33,6 +33,12 @@ std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
   j["tool"] = tool_version();
   j["case"] = c.name;
   j["status"] = r.status == RunStatus::ok ? std::string("ok") : r.message;
+  // A run that stopped (wheel lift, off the contact table, non-finite state) keeps its time
+  // histories up to the stop; they are marked here as partial.
+  j["time_histories"] = r.status == RunStatus::ok
+                            ? std::string("complete")
+                            : fmt::format("partial: to t = {:.6g} s of {:.6g} s ({})", r.sim_time,
+                                          c.simulation.duration, to_string(r.status));
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
   j["rhs_evaluations"] = r.stats.rhs_evaluations;

@@ -212,7 +212,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
         fail(ws_step.status != ModelStatus::ok ? from_model(ws_step.status)
                                                : RunStatus::integrator_failure,
              ws_step, bdf.t());
-        r.message += std::string(": ") + bdf.message();
+        if (r.status == RunStatus::integrator_failure) r.message += std::string(": ") + bdf.message();
         break;
       }
       if (!sample(car, next, dt_out, bdf.t_old(), bdf.t(),
