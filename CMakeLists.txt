@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(TRUCKOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRUCKOPT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+option(TRUCKOPT_BUILD_FUZZ "Build the libFuzzer harnesses (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -28,4 +29,8 @@ endif()
 if(TRUCKOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TRUCKOPT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

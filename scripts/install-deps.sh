@@ -21,6 +21,7 @@ packages=(
   gnuplot-nox            # design/: figures
   jq                     # scripts/: reading summary.json in the study scripts
   chromium               # tests/: report.html checked in headless Chromium
+  clang                  # fuzz/: the libFuzzer harnesses (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

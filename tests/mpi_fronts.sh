@@ -9,6 +9,10 @@ trap 'rm -rf "$out"' EXIT
 # mpirun refuses root unless told; CI machines often run as root. --oversubscribe lets
 # three ranks share two cores.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# Under the sanitizer build: Open MPI leaks its own plugin allocations at MPI_Finalize
+# (ompi_op_base_op_select, dlopen'ed components), which LeakSanitizer would report; the
+# address and undefined-behaviour checks stay on.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
 for n in 1 2 3; do
   mpirun --oversubscribe -np "$n" "$exe" pareto "$study" --out "$out/np$n" --no-figures
   grep -q "\"mpi_ranks\": $n" "$out/np$n/summary.json"

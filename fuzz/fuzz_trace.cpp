@@ -1,0 +1,17 @@
+// Any text as a reference trace CSV: a ConfigError naming file, line and column, or a
+// trace; never a crash.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "config.hpp"
+#include "trace_io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    truckopt::parse_trace(text, "fuzz.csv");
+  } catch (const truckopt::ConfigError&) {
+  }
+  return 0;
+}

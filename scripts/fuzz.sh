@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (clang, ASan + UBSan; the fuzz preset) and runs each for
+# FUZZ_SECONDS (default 60) from seeds in the repository: the catalog and the malformed
+# corpus. Fails on any crash, hang (a unit over 10 s), leak or sanitizer report; the
+# finding is left in build-fuzz/findings/. Run from the repository root.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-60}
+cmake --preset fuzz > /dev/null
+cmake --build --preset fuzz --target fuzz_case_yaml fuzz_profile fuzz_trace
+mkdir -p build-fuzz/findings
+run() {  # harness, seed files...
+  local name=$1
+  shift
+  local corpus=build-fuzz/corpus/$name
+  mkdir -p "$corpus"
+  cp "$@" "$corpus/"
+  echo "== fuzz_$name for $seconds s" >&2
+  ./build-fuzz/bin/fuzz_"$name" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+    -artifact_prefix=build-fuzz/findings/"$name"- -print_final_stats=1 2>&1 | tail -n 12
+  [ "${PIPESTATUS[0]}" -eq 0 ]
+}
+run case_yaml design/catalog/*.yaml tests/data/bad/case-*.yaml
+run trace tests/data/bad/trace-*.csv
+run profile tests/data/bad/profile-*.prw
+echo "fuzzers: nothing found in $seconds s each" >&2
