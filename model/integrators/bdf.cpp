@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -184,7 +185,9 @@ Bdf::Outcome Bdf::step(double t_stop) {
   double t_reached = t_;
   const int flag = CVode(m, t_stop, s_->y, &t_reached, CV_ONE_STEP);
   if (flag < 0) {
-    message_ = CVodeGetReturnFlagName(flag);
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'ed: ours to free
+    message_ = name ? name : "CVODE failure";
+    std::free(name);
     return Outcome::failed;
   }
   double h_last = 0.0, t_current = t_reached;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "integrators.hpp"
@@ -58,7 +59,7 @@ class Bdf {
   double t_old() const { return t_old_; }
   const double* x() const;
   const std::vector<int>& roots_found() const { return roots_found_; }
-  const char* message() const { return message_; }
+  const char* message() const { return message_.c_str(); }
 
   // Counts since construction, over all restarts; rhs evaluations include the Jacobian's.
   void add_stats(IntegratorStats& stats) const;
@@ -83,7 +84,7 @@ class Bdf {
   int root_count_ = 0;
   double t_ = 0.0, t_old_ = 0.0;
   std::vector<int> roots_found_;
-  const char* message_ = "";
+  std::string message_;
   Counters done_;  // over the restarts before the current one
   long jacobian_rhs_ = 0;  // rhs calls of our Jacobians since the last restart
   double smallest_ = 0.0, largest_ = 0.0;
