@@ -7,6 +7,7 @@
 #include "config.hpp"
 #include "evaluator.hpp"
 #include "simulation.hpp"
+#include "study.hpp"
 
 namespace {
 
@@ -116,11 +117,7 @@ BENCHMARK_CAPTURE(curve_entry, bdf, IntegratorKind::bdf, 0.0)->Unit(benchmark::k
 // the full curve entry with the case's own integrator.
 void BM_EvaluateBatch64(benchmark::State& state) {
   const CurveEntryCase& c = baseline();
-  Scenario sc;
-  sc.track = c.track;
-  sc.run = c.run;
-  sc.simulation = c.simulation;
-  sc.contact = std::make_shared<const ContactTable>(c.contact_table);
+  const Scenario sc = make_scenario("baseline", c);
   std::vector<VehicleParams> designs;
   for (int i = 0; i < 64; ++i) {
     VehicleParams p = c.vehicle;

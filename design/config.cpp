@@ -481,10 +481,7 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source)
   st.rate_tolerance =
       run.quantity_or("bdf_rate_tolerance", dim::none, Bound::positive, st.rate_tolerance);
   st.max_step = run.quantity_or("bdf_max_step", dim::time, Bound::positive, st.max_step);
-  const double order = run.quantity_or("bdf_max_order", dim::none, Bound::positive, st.max_order);
-  if (order != std::floor(order) || order < 1 || order > 5)
-    run.fail("bdf_max_order", run.raw("bdf_max_order"), "expected a whole number from 1 to 5");
-  st.max_order = static_cast<int>(order);
+  st.max_order = run.whole_number_or("bdf_max_order", 1, 5, st.max_order);
   const std::string events = run.text_or("bdf_events", st.events ? "on" : "off");
   if (events != "on" && events != "off") run.fail("bdf_events", run.raw("bdf_events"), "expected on or off");
   st.events = events == "on";

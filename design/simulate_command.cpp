@@ -34,9 +34,7 @@ int run_simulate(const SimulateArgs& args) {
     }
     std::string why;
     if (!c.simulation.IsValid(&why)) throw ConfigError(source + ": run: " + why);
-    if ((c.simulation.integrator == IntegratorKind::adaptive ||
-         c.simulation.integrator == IntegratorKind::bdf) &&
-        c.vehicle.rail_lateral_stiffness > 0.0 && c.vehicle.rail_lateral_damping == 0.0)
+    if (needs_fixed_step(c.simulation.integrator, c.vehicle))
       throw ConfigError(source + ": key 'vehicle.wheel_rail.rail_lateral_damping': zero "
                         "(quasi-static rails) needs run.integrator rk4 or rk4-thesis");
   } catch (const ConfigError& e) {

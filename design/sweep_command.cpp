@@ -1,5 +1,6 @@
 #include "sweep_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <cmath>
@@ -49,7 +50,9 @@ std::string catalog_names() {
 
 struct Metric {
   std::string column;
-  double (*value)(const CurvingSummary&, int wheelset);
+  double (*of)(const CurvingSummary&, int wheelset);
+  int wheelset = 0;  // for the per-wheelset metrics
+  double value(const CurvingSummary& s) const { return of(s, wheelset); }
 };
 
 const std::vector<Metric>& metrics() {
@@ -65,17 +68,13 @@ const std::vector<Metric>& metrics() {
         {"wear_work_J", [](const CurvingSummary& s, int i) { return s.wheelsets[i].wear_work; }},
     };
     for (int i = 0; i < kWheelsetCount; ++i)
-      for (const auto& [name, f] : per_wheelset) v.push_back({fmt::format("ws{}_{}", i + 1, name), f});
+      for (const auto& [name, f] : per_wheelset) v.push_back({fmt::format("ws{}_{}", i + 1, name), f, i});
     // The wheelset index is unused for the car's totals.
     v.push_back({"peak_flange_force_N", [](const CurvingSummary& s, int) { return s.peak_flange_force; }});
     v.push_back({"total_wear_work_J", [](const CurvingSummary& s, int) { return s.total_wear_work; }});
     return v;
   }();
   return m;
-}
-
-int metric_wheelset(const std::string& column) {
-  return column.size() > 3 && column[0] == 'w' && column[1] == 's' ? column[2] - '1' : 0;
 }
 
 // Values of one swept key: a list, or {from, to, count, unit}.
@@ -91,12 +90,10 @@ std::vector<std::string> read_values(Section& grid, const std::string& key) {
     Section r(v, grid.full(key), grid.source());
     const double from = r.quantity("from", dim::none, Bound::any);
     const double to = r.quantity("to", dim::none, Bound::any);
-    const double count = r.quantity("count", dim::none, Bound::positive);
+    if (!r.has("count")) r.fail("count", v, "missing");
+    const int n = r.whole_number_or("count", 2, 1000, 0);
     const std::string unit = r.text_or("unit", "");
     r.finish();
-    if (count != std::floor(count) || count < 2 || count > 1000)
-      r.fail("count", v["count"], "expected a whole number from 2 to 1000");
-    const int n = static_cast<int>(count);
     for (int k = 0; k < n; ++k) {
       const double x = from + (to - from) * k / (n - 1);
       out.push_back(fmt::format("{:.6g}", x) + (unit.empty() ? "" : " " + unit));
@@ -106,6 +103,27 @@ std::vector<std::string> read_values(Section& grid, const std::string& key) {
   }
   if (out.empty()) grid.fail(key, v, "expected at least one value");
   return out;
+}
+
+// A name or a list of names under `key`, each one `known` accepts.
+template <class Known>
+std::vector<std::string> names(Section& section, const std::string& key, Known known, const std::string& what) {
+  const YAML::Node v = section.raw(key);
+  std::vector<YAML::Node> nodes;
+  if (v.IsSequence())
+    for (const YAML::Node& c : v) nodes.push_back(c);
+  else
+    nodes.push_back(v);
+  std::vector<std::string> out;
+  for (const YAML::Node& c : nodes) {
+    if (!c.IsScalar() || !known(c.Scalar())) section.fail(key, c, what);
+    out.push_back(c.Scalar());
+  }
+  return out;
+}
+
+bool listed(const std::vector<std::string>& list, const std::string& x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
 }
 
 // The leading number of a value as written ("150 ft" -> 150), if it has one.
@@ -198,15 +216,9 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
       s.points.push_back(p);
     }
   }
-  if (root.has("keep")) {
-    const YAML::Node keep = root.raw("keep");
-    if (!keep.IsSequence()) root.fail("keep", keep, "expected a list of channels");
-    for (const YAML::Node& c : keep) {
-      if (!c.IsScalar() || !find_channel(c.Scalar()))
-        root.fail("keep", c, "unknown channel (known: " + channel_names() + ")");
-      s.keep.push_back(c.Scalar());
-    }
-  }
+  if (root.has("keep"))
+    s.keep = names(root, "keep", [](const std::string& c) { return find_channel(c) != nullptr; },
+                   "unknown channel (known: " + channel_names() + ")");
   if (root.has("plots")) {
     const YAML::Node plots = root.raw("plots");
     if (!plots.IsSequence()) root.fail("plots", plots, "expected a list of plots");
@@ -214,44 +226,19 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
       Section p(plots[i], fmt::format("plots[{}]", i), path);
       SweepPlot plot;
       if (p.has("history")) {
-        const YAML::Node h = p.raw("history");
-        std::vector<YAML::Node> hs;
-        if (h.IsSequence())
-          for (const YAML::Node& c : h) hs.push_back(c);
-        else
-          hs.push_back(h);
-        for (const YAML::Node& c : hs) {
-          bool kept = false;
-          for (const std::string& k : s.keep) kept = kept || (c.IsScalar() && k == c.Scalar());
-          if (!kept) p.fail("history", c, "expected a channel listed under 'keep'");
-          plot.history.push_back(c.Scalar());
-        }
+        plot.history = names(p, "history", [&](const std::string& c) { return listed(s.keep, c); },
+                             "expected a channel listed under 'keep'");
       } else {
         plot.x = p.text("x");
-        bool swept = false;
-        for (const std::string& k : s.keys) swept = swept || k == plot.x;
-        if (!swept) p.fail("x", plots[i]["x"], "expected a swept key");
-        const YAML::Node y = p.raw("y");
-        std::vector<YAML::Node> ys;
-        if (y.IsSequence())
-          for (const YAML::Node& c : y) ys.push_back(c);
-        else
-          ys.push_back(y);
-        for (const YAML::Node& c : ys) {
-          bool known = false;
-          for (const std::string& m : sweep_metric_columns()) known = known || (c.IsScalar() && m == c.Scalar());
-          if (!known) p.fail("y", c, "unknown metric (e.g. ws1_peak_flange_force_N, total_wear_work_J)");
-          plot.y.push_back(c.Scalar());
-        }
+        if (!listed(s.keys, plot.x)) p.fail("x", plots[i]["x"], "expected a swept key");
+        plot.y = names(p, "y", [](const std::string& c) { return listed(sweep_metric_columns(), c); },
+                       "unknown metric (e.g. ws1_peak_flange_force_N, total_wear_work_J)");
       }
       p.finish();
       s.plots.push_back(plot);
     }
   }
-  const double threads = root.quantity_or("threads", dim::none, Bound::positive, 1.0);
-  if (threads != std::floor(threads) || threads > 256)
-    root.fail("threads", doc["threads"], "expected a whole number from 1 to 256");
-  s.threads = static_cast<int>(threads);
+  s.threads = root.whole_number_or("threads", 1, 256, 1);
   root.finish();
   return s;
 }
@@ -290,7 +277,7 @@ std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) 
     const PointResult& r = results[i];
     out += "," + std::string(r.status == RunStatus::ok ? "ok" : to_string(r.status));
     for (const Metric& m : metrics())
-      out += fmt::format(",{:.10g}", m.value(r.curving, metric_wheelset(m.column)));
+      out += fmt::format(",{:.10g}", m.value(r.curving));
     out += "\n";
   }
   return out;
@@ -439,7 +426,7 @@ int run_sweep(const StudyArgs& args) {
       p["status"] = results[i].status == RunStatus::ok ? std::string("ok") : results[i].message;
       p["sim_time_s"] = results[i].sim_time;
       for (const Metric& m : metrics())
-        p["metrics"][m.column] = m.value(results[i].curving, metric_wheelset(m.column));
+        p["metrics"][m.column] = m.value(results[i].curving);
       j["points"].push_back(p);
     }
     dir.write("summary.json", j.dump(2) + "\n");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -58,6 +59,15 @@ class Section {
   }
   double quantity_or(const std::string& key, Dimension d, Bound bound, double fallback) {
     return has(key) ? quantity(key, d, bound) : fallback;
+  }
+  // A whole number in [lo, hi], or `fallback` when the key is absent.
+  int whole_number_or(const std::string& key, int lo, int hi, int fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node v = get(key);
+    const double x = to_quantity(key, v, dim::none, Bound::any);
+    if (x != std::floor(x) || x < lo || x > hi)
+      fail(key, v, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(x);
   }
   std::string text(const std::string& key) {
     const YAML::Node v = get(key);

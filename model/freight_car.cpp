@@ -135,15 +135,20 @@ State FreightCar::centred_equilibrium(Workspace& ws) const {
   return x;
 }
 
-bool FreightCar::any_wheel_on_flange(const State& x) const {
+void FreightCar::effective_excursions(int i, const State& x, double& left, double& right) const {
   const bool flexible = params_.rail_lateral_stiffness > 0.0 && params_.rail_lateral_damping > 0.0;
+  const int base = layout::kWheelsetBase[i];
+  const double y = x[base + layout::kWsLateral];
+  left = y - (flexible ? x[base + layout::kWsRailLeft] : 0.0);
+  right = y - (flexible ? x[base + layout::kWsRailRight] : 0.0);
+}
+
+bool FreightCar::any_wheel_on_flange(const State& x) const {
   for (int i = 0; i < kWheelsetCount; ++i) {
-    const int base = layout::kWheelsetBase[i];
-    const double y = x[base + layout::kWsLateral];
-    const double rl = flexible ? x[base + layout::kWsRailLeft] : 0.0;
-    const double rr = flexible ? x[base + layout::kWsRailRight] : 0.0;
+    double yl, yr;
+    effective_excursions(i, x, yl, yr);
     ContactGeometry g;
-    if (!contact_->evaluate(y - rl, y - rr, g)) return true;
+    if (!contact_->evaluate(yl, yr, g)) return true;
     if (contact_->on_flange(g.left) || contact_->on_flange(g.right)) return true;
   }
   return false;
@@ -162,18 +167,15 @@ int FreightCar::event_count() const {
 }
 
 bool FreightCar::event_margins(double t, const State& x, Workspace& ws, double* out) const {
-  const bool flexible = params_.rail_lateral_stiffness > 0.0 && params_.rail_lateral_damping > 0.0;
   // A table without a flange on one side never reaches it: a margin that stays negative.
   auto finite = [](double onset, double fallback) { return std::isfinite(onset) ? onset : fallback; };
   const double onset_left = finite(contact_->flange_onset_left(), 1.0);
   const double onset_right = finite(contact_->flange_onset_right(), -1.0);
   for (int i = 0; i < kWheelsetCount; ++i) {
-    const int base = layout::kWheelsetBase[i];
-    const double y = x[base + layout::kWsLateral];
-    const double rl = flexible ? x[base + layout::kWsRailLeft] : 0.0;
-    const double rr = flexible ? x[base + layout::kWsRailRight] : 0.0;
-    *out++ = (y - rl) - onset_left;
-    *out++ = onset_right - (y - rr);
+    double yl, yr;
+    effective_excursions(i, x, yl, yr);
+    *out++ = yl - onset_left;
+    *out++ = onset_right - yr;
   }
   if (event_count() == 2 * kWheelsetCount) return true;
   // The secondary rates need the sideframes' roll from the contact table: the derivative

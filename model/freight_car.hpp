@@ -118,6 +118,9 @@ class FreightCar {
                         const WheelsetMotion& motion, WheelsetLoads loads, Workspace& ws) const;
 
   const ConnectionElement* secondary_elements(int k) const;
+  // Wheelset i's lateral position less each rail's deflection (the table's argument for
+  // each wheel); damped rails only, the others leave them zero here.
+  void effective_excursions(int i, const State& x, double& left, double& right) const;
 
   VehicleParams params_;
   Track track_;

@@ -38,6 +38,11 @@ const char* to_string(RunStatus s) {
   return "unknown";
 }
 
+bool needs_fixed_step(IntegratorKind k, const VehicleParams& p) {
+  return (k == IntegratorKind::adaptive || k == IntegratorKind::bdf) && p.rail_lateral_stiffness > 0.0 &&
+         p.rail_lateral_damping == 0.0;
+}
+
 bool StiffOptions::IsValid(std::string* why) const {
   if (relative_tolerance > 0 && displacement_tolerance > 0 && rate_tolerance > 0 && max_step > 0 &&
       max_order >= 1 && max_order <= 5)
@@ -138,9 +143,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     return r;
   }
   const VehicleParams& vp = car.params();
-  const bool error_controlled =
-      opt.integrator == IntegratorKind::adaptive || opt.integrator == IntegratorKind::bdf;
-  if (error_controlled && vp.rail_lateral_stiffness > 0.0 && vp.rail_lateral_damping == 0.0) {
+  if (needs_fixed_step(opt.integrator, vp)) {
     // Quasi-static rails make the rail deflection an algebraic function of the state that
     // jumps where the contact jumps (tread to throat); error control cannot step across
     // it. The thesis integrated this variant with fixed-step RK4.

@@ -19,6 +19,9 @@ enum class IntegratorKind {
                // thesis's program does (MAIN PROGRAM, SUBROUTINE EQUATION)
 };
 const char* to_string(IntegratorKind k);
+// The error-controlled integrators (bdf, adaptive) cannot step across the jumps of
+// quasi-static rails (rail stiffness with zero damping), which the thesis ran with RK4.
+bool needs_fixed_step(IntegratorKind k, const VehicleParams& p);
 bool parse_integrator(const std::string& name, IntegratorKind& out);
 
 // The stiff integrator's error control. Absolute tolerances are per kind of state, in SI:

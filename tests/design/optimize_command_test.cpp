@@ -1,5 +1,6 @@
 // truckopt optimize (design/optimize_command.cpp): a small study end to end, its best.yaml
 // reproducing the optimiser's numbers, and --resume reusing the database.
+#include "../support/files.hpp"
 #include "optimize_command.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,9 @@
 namespace truckopt {
 namespace {
 
+using testing::read_json;
+using testing::read_text;
+
 const char* kStudy = R"(name: test study
 base: radial
 scenarios:
@@ -26,11 +30,6 @@ design:
 objective: {metric: wear_work, aggregate: weighted_sum}
 solver: {algorithm: bobyqa, max_evaluations: 6, seed: 1}
 )";
-
-nlohmann::json read_json(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
 
 TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
   const auto dir = std::filesystem::temp_directory_path() / "truckopt_optimize_test";
@@ -110,9 +109,9 @@ TEST(OptimizeCommand, UnknownStudyKeyIsRejectedWithItsLine) {
   OptimizeArgs a;
   a.study = study;
   a.out = (dir / "run").string();
-  testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(run_optimize(a), 2);
-  const std::string err = testing::internal::GetCapturedStderr();
+  const std::string err = ::testing::internal::GetCapturedStderr();
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("solvr"), '\n'));
   EXPECT_NE(err.find(study + ":" + std::to_string(line) + ":1: key 'solvr': unknown key"), std::string::npos) << err;
 }

@@ -1,5 +1,6 @@
 // truckopt pareto (design/pareto_command.cpp): a small trade-off end to end, its knee.yaml
 // reproducing the front's numbers, --resume reusing the database, and bad studies refused.
+#include "../support/files.hpp"
 #include "pareto_command.hpp"
 
 #include <gtest/gtest.h>
@@ -15,19 +16,10 @@
 namespace truckopt {
 namespace {
 
+using testing::read_json;
+using testing::read_text;
+
 namespace fs = std::filesystem;
-
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 double simulated_wear(const std::string& file, const fs::path& out, const std::vector<std::string>& set = {}) {
   SimulateArgs sim;

@@ -1,5 +1,6 @@
 // truckopt study (design/sweep_command.cpp): a grid run end to end against simulate, the
 // list form, and bad studies refused with file, line and key and no folder left behind.
+#include "../support/files.hpp"
 #include "sweep_command.hpp"
 
 #include <gtest/gtest.h>
@@ -16,16 +17,10 @@
 namespace truckopt {
 namespace {
 
+using testing::read_json;
+using testing::read_text;
+
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_text(p)); }
 
 fs::path write_study(const std::string& name, const std::string& yaml) {
   const fs::path dir = fs::temp_directory_path() / "truckopt_sweep_test";

@@ -9,17 +9,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/files.hpp"
 #include "sweep_command.hpp"
 
 namespace truckopt {
 namespace {
 
-namespace fs = std::filesystem;
+using testing::read_json;
+using testing::read_text;
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+namespace fs = std::filesystem;
 
 class ThesisStudy : public ::testing::TestWithParam<const char*> {};
 
