@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "profiles.hpp"
-#include "rigid_contact.hpp"
+#include "contact/profiles.hpp"
+#include "contact/rigid_contact.hpp"
 
 namespace {
 

@@ -3,11 +3,11 @@
 // threads (the speed issue). Compare rows of one run; absolute times drift.
 #include <benchmark/benchmark.h>
 
-#include "catalog.hpp"
-#include "config.hpp"
+#include "input/catalog.hpp"
+#include "input/config.hpp"
 #include "evaluator.hpp"
-#include "simulation.hpp"
-#include "study.hpp"
+#include "analysis/simulation.hpp"
+#include "input/study.hpp"
 
 namespace {
 

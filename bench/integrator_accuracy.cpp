@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "catalog.hpp"
-#include "config.hpp"
+#include "input/catalog.hpp"
+#include "input/config.hpp"
 #include "curving.hpp"
-#include "simulation.hpp"
+#include "analysis/simulation.hpp"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // The baseline's linear critical speed: the target is "well under 100 ms".
 #include <benchmark/benchmark.h>
 
-#include "catalog.hpp"
-#include "config.hpp"
+#include "input/catalog.hpp"
+#include "input/config.hpp"
 #include "critical_speed.hpp"
 
 namespace {

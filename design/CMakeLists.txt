@@ -24,25 +24,25 @@ add_custom_target(truckopt_git_revision
   COMMENT "Recording the git revision")
 
 add_library(truckopt_design
-  calibrate_command.cpp
-  config.cpp
-  contact_command.cpp
-  evaluation_db.cpp
-  optimize_command.cpp
-  pareto_command.cpp
-  study.cpp
-  profile_table.cpp
-  profile_io.cpp
-  report.cpp
-  run_directory.cpp
-  simulate_command.cpp
-  stability_command.cpp
-  html_report.cpp
-  interrupt.cpp
-  sweep_command.cpp
-  synth_command.cpp
-  trace_io.cpp
-  units.cpp
+  cli/calibrate_command.cpp
+  cli/contact_command.cpp
+  cli/interrupt.cpp
+  cli/optimize_command.cpp
+  cli/pareto_command.cpp
+  cli/simulate_command.cpp
+  cli/stability_command.cpp
+  cli/sweep_command.cpp
+  cli/synth_command.cpp
+  input/config.cpp
+  input/profile_io.cpp
+  input/profile_table.cpp
+  input/study.cpp
+  input/trace_io.cpp
+  input/units.cpp
+  output/evaluation_db.cpp
+  output/html_report.cpp
+  output/report.cpp
+  output/run_directory.cpp
   ${TRUCKOPT_CATALOG_CPP}
   ${TRUCKOPT_REVISION_CPP}
 )
@@ -52,5 +52,5 @@ target_link_libraries(truckopt_design PUBLIC truckopt_problems yaml-cpp CLI11::C
                       fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(truckopt_design PRIVATE TRUCKOPT_VERSION="${PROJECT_VERSION}")
 
-add_executable(truckopt main.cpp)
+add_executable(truckopt cli/main.cpp)
 target_link_libraries(truckopt PRIVATE truckopt_design)

@@ -9,7 +9,7 @@ foreach(f IN LISTS files)
   string(APPEND body "    {\"${stem}\", R\"TRUCKOPT_YAML(${text})TRUCKOPT_YAML\"},\n")
 endforeach()
 file(WRITE "${OUTPUT}.tmp" "// Generated from design/catalog/*.yaml by catalog_embed.cmake. Do not edit.
-#include \"catalog.hpp\"
+#include \"input/catalog.hpp\"
 #include <stdexcept>
 namespace truckopt {
 const std::vector<CatalogEntry>& catalog() {

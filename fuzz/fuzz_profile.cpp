@@ -9,7 +9,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "profile_io.hpp"
+#include "input/profile_io.hpp"
 
 namespace {
 

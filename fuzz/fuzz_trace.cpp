@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "config.hpp"
-#include "trace_io.hpp"
+#include "input/config.hpp"
+#include "input/trace_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "contact_table.hpp"
+#include "contact/contact_table.hpp"
 #include "state.hpp"
 #include "track.hpp"
 #include "vehicle_params.hpp"
-#include "wheel_rail.hpp"
+#include "contact/wheel_rail.hpp"
 
 namespace truckopt {
 

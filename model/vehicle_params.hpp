@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "creep.hpp"
+#include "contact/creep.hpp"
 #include "suspension.hpp"
 
 namespace truckopt {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "observation.hpp"
+#include "analysis/observation.hpp"
 
 namespace truckopt {
 

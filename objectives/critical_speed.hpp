@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "contact_table.hpp"
-#include "hunting.hpp"
-#include "observation.hpp"
-#include "stability.hpp"
+#include "contact/contact_table.hpp"
+#include "analysis/hunting.hpp"
+#include "analysis/observation.hpp"
+#include "analysis/stability.hpp"
 #include "vehicle_params.hpp"
 
 namespace truckopt {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "observation.hpp"
+#include "analysis/observation.hpp"
 
 namespace truckopt {
 

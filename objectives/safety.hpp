@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "observation.hpp"
+#include "analysis/observation.hpp"
 
 namespace truckopt {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "contact_table.hpp"
+#include "contact/contact_table.hpp"
 #include "freight_car.hpp"
-#include "simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "track.hpp"
 
 namespace truckopt {

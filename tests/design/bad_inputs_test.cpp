@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "config.hpp"
-#include "contact_command.hpp"
-#include "optimize_command.hpp"
-#include "simulate_command.hpp"
-#include "sweep_command.hpp"
-#include "trace_io.hpp"
+#include "input/config.hpp"
+#include "cli/contact_command.hpp"
+#include "cli/optimize_command.hpp"
+#include "cli/simulate_command.hpp"
+#include "cli/sweep_command.hpp"
+#include "input/trace_io.hpp"
 
 namespace truckopt {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../support/files.hpp"
-#include "sweep_command.hpp"
+#include "support/files.hpp"
+#include "cli/sweep_command.hpp"
 
 namespace truckopt {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "simulation.hpp"
+#include "analysis/simulation.hpp"
 #include "support/cases.hpp"
 
 namespace {

@@ -6,8 +6,8 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "simulation.hpp"
-#include "../support/cases.hpp"
+#include "analysis/simulation.hpp"
+#include "support/cases.hpp"
 
 namespace truckopt {
 namespace {

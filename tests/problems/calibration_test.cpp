@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "config.hpp"
+#include "input/config.hpp"
 #include "support/cases.hpp"
 
 namespace truckopt {

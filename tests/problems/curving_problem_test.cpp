@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "config.hpp"
+#include "input/config.hpp"
 #include "nlopt_solver.hpp"
 #include "support/cases.hpp"
 

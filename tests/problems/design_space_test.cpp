@@ -1,12 +1,12 @@
 // Design variables and spaces (problems/design_space.cpp), with parameters found by their
-// case-file paths (design/config.cpp).
+// case-file paths (design/input/config.cpp).
 #include "design_space.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "config.hpp"
+#include "input/config.hpp"
 #include "support/cases.hpp"
 
 namespace truckopt {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "catalog.hpp"
-#include "config.hpp"
+#include "input/catalog.hpp"
+#include "input/config.hpp"
 
 namespace truckopt::testing {
 

@@ -1,0 +1,150 @@
+#include "cli/contact_command.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "contact/conicity.hpp"
+#include "input/profile_io.hpp"
+#include "input/profile_table.hpp"
+#include "output/html_report.hpp"
+#include "output/run_directory.hpp"
+
+namespace truckopt {
+namespace {
+
+// The table the simulation reads (first six columns) and what users look at beside it:
+// the rolling-radius and contact-angle differences, where the contacts lie, and the
+// profiles' curvatures there (wheel: d2R/dy2 in the cross-section, for Hertz contact
+// dimensions; rail: d2z/dy2), both wheels' from the mirrored left profiles.
+std::string table_csv(const ProfileTable& pt) {
+  std::string out =
+      "y_m,r_left_m,r_right_m,delta_left_rad,delta_right_rad,roll_rad,delta_r_m,"
+      "delta_delta_rad,contact_left_on_wheel_m,contact_right_on_wheel_m,"
+      "contact_left_on_rail_m,contact_right_on_rail_m,two_point_left,two_point_right,"
+      "wheel_curvature_left_1pm,wheel_curvature_right_1pm,rail_curvature_left_1pm,"
+      "rail_curvature_right_1pm\n";
+  const ContactTableData& d = pt.table.data;
+  for (std::size_t i = 0; i < d.y.size(); ++i) {
+    const RigidContactPoint& p = pt.table.points[i];
+    out += fmt::format(
+        "{:.7e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.7e},{:.7e},{:.7e},{:.7e},{:.7e},{:.7e},"
+        "{},{},{:.6e},{:.6e},{:.6e},{:.6e}\n",
+        d.y[i], d.r_left[i], d.r_right[i], d.delta_left[i], d.delta_right[i], d.roll[i],
+        d.r_left[i] - d.r_right[i], d.delta_left[i] - d.delta_right[i], p.y_w_left, p.y_w_right,
+        p.y_rail_left, p.y_rail_right, int(p.two_point_left), int(p.two_point_right),
+        pt.wheel.curvature(p.y_w_left), pt.wheel.curvature(-p.y_w_right),
+        pt.rail.curvature(p.y_rail_left), pt.rail.curvature(-p.y_rail_right));
+  }
+  return out;
+}
+
+bool plot(const RunDirectory& dir) {
+  const std::string script = R"(set terminal pngcairo size 900,540
+set datafile separator ','
+set grid
+set key outside right
+set output 'contact_geometry.png.part'
+set multiplot layout 3,1
+set xlabel 'lateral shift y (mm)'
+set ylabel 'r_L - r_R (mm)'
+plot 'contact_table.csv' every ::1 using (1000*$1):(1000*$7) with lines lw 1.5 notitle
+set ylabel 'contact angle (deg)'
+plot 'contact_table.csv' every ::1 using (1000*$1):($4*180/pi) with lines lw 1.5 title 'left', '' every ::1 using (1000*$1):($5*180/pi) with lines lw 1.5 title 'right'
+set ylabel 'roll (mrad)'
+plot 'contact_table.csv' every ::1 using (1000*$1):(1000*$6) with lines lw 1.5 notitle
+unset multiplot
+unset output
+set output 'conicity.png.part'
+set xlabel 'amplitude (mm)'
+set ylabel 'equivalent conicity'
+plot 'conicity.csv' every ::1 using (1000*$1):2 with linespoints lw 1.5 notitle
+unset output
+)";
+  return dir.draw(script, {"contact_geometry.png", "conicity.png"});
+}
+
+}  // namespace
+
+int run_contact(const ContactArgs& a) {
+  ProfilePair pair;
+  try {
+    pair.wheel_file = a.wheel;
+    pair.rail_file = a.rail;
+    pair.placement = placement_preset(a.preset);
+    WheelsetPlacement& p = pair.placement;
+    if (a.gauge) p.track_gauge = *a.gauge;
+    if (a.gauge_depth) p.gauge_depth = *a.gauge_depth;
+    if (a.cant) p.rail_cant = *a.cant;
+    if (a.back_to_back) p.back_to_back = *a.back_to_back;
+    if (a.tape_distance) p.tape_circle_distance = *a.tape_distance;
+    if (a.radius) p.nominal_rolling_radius = *a.radius;
+    std::string why;
+    if (!p.IsValid(&why)) throw std::invalid_argument("placement: " + why);
+    if (a.rail_gauge_side != "negative" && a.rail_gauge_side != "positive")
+      throw std::invalid_argument("--rail-gauge-side: expected negative or positive");
+    pair.rail_gauge_side = a.rail_gauge_side == "positive" ? GaugeSide::positive_y : GaugeSide::negative_y;
+    pair.wheel_flange_back = a.wheel_flange_back;
+    pair.options.max_shift = a.half_range;
+    pair.options.step = a.step;
+  } catch (const std::exception& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const ProfileTable pt = build_profile_table(pair);
+    const ContactTable table(pt.table.data);
+    RunDirectory dir(a.out, "contact");
+    dir.write("contact_table.csv", table_csv(pt));
+    std::string con = "amplitude_m,equivalent_conicity\n";
+    nlohmann::json conicity = nlohmann::json::object();
+    for (int k = 1; k <= 40; ++k) {
+      const double amp = 0.5e-3 * k;
+      const std::optional<double> l = equivalent_conicity(table, amp);
+      if (!l) break;
+      con += fmt::format("{:.4e},{:.6f}\n", amp, *l);
+      if (k % 2 == 0 && k <= 10) conicity[fmt::format("{}_mm", k / 2)] = *l;
+    }
+    dir.write("conicity.csv", con);
+    using nlohmann::json;
+    const WheelsetPlacement& p = pair.placement;
+    auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    json s;
+    s["tool"] = tool_version();
+    s["wheel"] = a.wheel;
+    s["rail"] = a.rail;
+    s["placement"] = {{"preset", a.preset}, {"track_gauge_m", p.track_gauge},
+                      {"gauge_depth_m", p.gauge_depth}, {"rail_cant_rad", p.rail_cant},
+                      {"back_to_back_m", p.back_to_back},
+                      {"tape_circle_distance_m", p.tape_circle_distance},
+                      {"nominal_rolling_radius_m", p.nominal_rolling_radius},
+                      {"rail_gauge_side", a.rail_gauge_side}};
+    s["rows"] = pt.table.data.y.size();
+    s["range_m"] = {table.y_min(), table.y_max()};
+    s["table_end"] = pt.table.end_reason;
+    s["nominal_rolling_radius_m"] = table.nominal_rolling_radius();
+    s["flange_contact_angle_rad"] = table.flange_angle();
+    s["flange_onset_left_m"] = finite_or_null(table.flange_onset_left());
+    s["flange_onset_right_m"] = finite_or_null(table.flange_onset_right());
+    s["contact_jumps_m"] = pt.table.jumps;
+    s["equivalent_conicity"] = conicity;
+    s["generation_time_s"] = pt.generation_time;
+    dir.write("summary.json", s.dump(2) + "\n");
+    if (!a.no_figures) plot(dir);
+    write_html_report(dir.path());
+    std::cout << fmt::format("{} rows over [{:.2f}, {:.2f}] mm in {:.3f} s (ends: {}); "
+                             "flange onset {:.2f} / {:.2f} mm; results in {}\n",
+                             pt.table.data.y.size(), 1000 * table.y_min(), 1000 * table.y_max(),
+                             pt.generation_time, pt.table.end_reason,
+                             1000 * table.flange_onset_left(), 1000 * table.flange_onset_right(),
+                             dir.path());
+    return 0;
+  } catch (const std::exception& e) {  // profile files (ProfileFormatError) and placement
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace truckopt

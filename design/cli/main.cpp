@@ -1,0 +1,135 @@
+// truckopt: the command people run.
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "input/catalog.hpp"
+#include "cli/contact_command.hpp"
+#include "output/html_report.hpp"
+#include "mpi_evaluation.hpp"
+#include "cli/calibrate_command.hpp"
+#include "cli/optimize_command.hpp"
+#include "cli/pareto_command.hpp"
+#include "cli/stability_command.hpp"
+#include "input/config.hpp"
+#include "output/run_directory.hpp"
+#include "output/report.hpp"
+#include "cli/simulate_command.hpp"
+#include "cli/sweep_command.hpp"
+#include "cli/synth_command.hpp"
+
+int main(int argc, char** argv) {
+  const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
+  CLI::App app{"truckopt: freight-car curving simulation and suspension design"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", truckopt::tool_version());
+  truckopt::SimulateArgs sim;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "Run a curve entry (with no FILE: the embedded thesis baseline)");
+  simulate->add_option("file", sim.file, "case YAML (default: the embedded baseline)");
+  simulate->add_option("--set", sim.overrides, "override a key, e.g. --set run.speed='40 ft/s'")
+      ->take_all();
+  simulate->add_option("--out", sim.out, "output folder (default: a new folder under runs/)");
+  simulate->add_option("--integrator", sim.integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
+  simulate->add_option("--dt", sim.dt, "RK4 step in seconds (rk4: throughout; rk4-thesis: the "
+                                       "off-flange step, on-flange a quarter of it)");
+  simulate->add_flag("--no-figures", sim.no_figures, "skip the gnuplot figures");
+
+  truckopt::ContactArgs con;
+  CLI::App* contact = app.add_subcommand(
+      "contact", "Wheel/rail contact geometry from profiles: the table, conicity and plots");
+  contact->add_option("--wheel", con.wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
+  contact->add_option("--rail", con.rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
+  contact->add_option("--preset", con.preset, "placement defaults: na-freight (default) or manchester");
+  contact->add_option("--gauge", con.gauge, "track gauge, m");
+  contact->add_option("--gauge-depth", con.gauge_depth, "depth below the top of rail where gauge is measured, m");
+  contact->add_option("--cant", con.cant, "rail cant, rad (1:40 = 0.025)");
+  contact->add_option("--back-to-back", con.back_to_back, "distance between flange backs, m");
+  contact->add_option("--tape-distance", con.tape_distance, "flange back to tape circle, m");
+  contact->add_option("--radius", con.radius, "nominal rolling radius at the tape circle, m");
+  contact->add_option("--rail-gauge-side", con.rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
+  contact->add_option("--wheel-flange-back", con.wheel_flange_back, "flange back in the wheel file's y, m (default: the profile's end beyond the flange)");
+  contact->add_option("--half-range", con.half_range, "table half range, m (default 0.025)");
+  contact->add_option("--step", con.step, "table step, m (default 5e-5)");
+  contact->add_option("--out", con.out, "output folder (default: a new folder under runs/)");
+  contact->add_flag("--no-figures", con.no_figures, "skip the gnuplot figures");
+
+  truckopt::StabilityArgs st;
+  CLI::App* stability = app.add_subcommand(
+      "stability", "Linear and nonlinear critical speed on tangent track (no FILE: the baseline)");
+  stability->add_option("file", st.file, "case YAML (default: the embedded baseline)");
+  stability->add_option("--set", st.overrides, "override a key")->take_all();
+  stability->add_option("--method", st.method, "linear (default), nonlinear or both");
+  stability->add_option("--speeds", st.speeds, "a:b:n, m/s: speeds scanned and searched (default 5:60:12)");
+  stability->add_option("--out", st.out, "output folder (default: a new folder under runs/)");
+  stability->add_flag("--no-figures", st.no_figures, "skip the gnuplot figures");
+
+  // optimize, pareto and calibrate: a study YAML and the same options.
+  auto study_command = [&app](const char* name, const char* what, truckopt::StudyArgs& a, bool resumable) {
+    CLI::App* c = app.add_subcommand(name, what);
+    c->add_option("study", a.study, "study YAML")->required();
+    c->add_option("--set", a.overrides, "override a key of the study")->take_all();
+    c->add_option("--out", a.out, "output folder (default: a new folder under runs/)");
+    if (resumable) c->add_flag("--resume", a.resume, "answer finished evaluations from the folder's evaluations.db");
+    c->add_flag("--no-figures", a.no_figures, "skip the gnuplot figures");
+    return c;
+  };
+  truckopt::StudyArgs op, pa, ca, sw;
+  CLI::App* optimize = study_command("optimize", "Search a truck design over a scenario set", op, true);
+  CLI::App* pareto = study_command(
+      "pareto", "The front of a trade-off (critical speed against curving) over a design space", pa, true);
+  CLI::App* sweep = study_command(
+      "study", "A parameter sweep: a case over a list or grid of settings, in parallel", sw, false);
+  CLI::App* calibrate =
+      study_command("calibrate", "Fit friction (or any) parameters to reference traces with Ceres", ca, false);
+
+  truckopt::SynthArgs sy;
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Reference traces from the model itself, with seeded noise (for testing calibration)");
+  synth->add_option("file", sy.file, "case YAML (default: the embedded baseline)");
+  synth->add_option("--set", sy.overrides, "override a key of the case")->take_all();
+  synth->add_option("--channels", sy.channels, "output channels, e.g. ws1_aoa truck1_warp")->required()->delimiter(',');
+  synth->add_option("--noise", sy.noise, "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)");
+  synth->add_option("--seed", sy.seed, "random seed (default 1)");
+  synth->add_option("--every", sy.every, "sample interval, s (default 0.01)");
+  synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
+
+  CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");
+  std::string report_dir;
+  report->add_option("run", report_dir, "run folder")->required();
+
+  CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
+  std::string entry;
+  cat->add_option("name", entry, "case to print (baseline, coulomb, radial)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (*cat) {
+    if (entry.empty()) {
+      for (const auto& e : truckopt::catalog()) std::cout << e.name << "\n";
+      return 0;
+    }
+    try {
+      std::cout << truckopt::catalog_yaml(entry);
+      return 0;
+    } catch (const std::out_of_range& e) {
+      std::cerr << "truckopt: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (*report) return truckopt::run_report(report_dir);
+  if (*contact) return truckopt::run_contact(con);
+  if (*stability) return truckopt::run_stability(st);
+  if (*optimize) return truckopt::run_optimize(op);
+  if (*pareto) return truckopt::run_pareto(pa);
+  if (*synth) return truckopt::run_synth(sy);
+  if (*calibrate) return truckopt::run_calibrate(ca);
+  if (*sweep) return truckopt::run_sweep(sw);
+  return truckopt::run_simulate(sim);
+}

@@ -1,0 +1,231 @@
+#include "cli/interrupt.hpp"
+#include "cli/pareto_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "input/config.hpp"
+#include "output/evaluation_db.hpp"
+#include "mpi_evaluation.hpp"
+#include "output/html_report.hpp"
+#include "output/run_directory.hpp"
+#include "input/study.hpp"
+
+namespace truckopt {
+namespace {
+
+// The knee: the front point nearest the ideal point once every objective is scaled to
+// [0, 1] over the front (the design that gives up least, in proportion, on every count).
+std::size_t knee(const std::vector<std::vector<double>>& f) {
+  const std::size_t k = f.front().size();
+  std::vector<double> lo(k, std::numeric_limits<double>::infinity()), hi(k, -lo[0]);
+  for (const auto& p : f)
+    for (std::size_t j = 0; j < k; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    double d = 0.0;
+    for (std::size_t j = 0; j < k; ++j) {
+      const double range = hi[j] - lo[j];
+      d += range > 0 ? std::pow((f[i][j] - lo[j]) / range, 2) : 0.0;
+    }
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+std::size_t extreme(const std::vector<std::vector<double>>& f, std::size_t objective) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (f[i][objective] < f[best][objective]) best = i;
+  return best;
+}
+
+nlohmann::json objectives_json(const Study& s, const std::vector<double>& f) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t k = 0; k < s.setup->objectives.size(); ++k)
+    j[column_name(s.setup->objectives[k])] = reported(s.setup->objectives[k], f[k]);
+  return j;
+}
+
+nlohmann::json design_json(const Study& s, const std::vector<double>& unit, const std::vector<double>& f) {
+  nlohmann::json values = nlohmann::json::object();
+  const std::vector<double> v = s.setup->space.values(unit);
+  for (std::size_t i = 0; i < v.size(); ++i) values[s.setup->space.variables()[i].name] = v[i];
+  return {{"design", values}, {"objectives", objectives_json(s, f)}};
+}
+
+// Named points (base design, compared cars, knee, extremes) in the first two objectives,
+// for the front plot.
+std::string points_header(const Study& s) {
+  return "design," + column_name(s.setup->objectives[0]) + "," + column_name(s.setup->objectives[1]) + "\n";
+}
+std::string point_row(const Study& s, const std::string& name, const std::vector<double>& f) {
+  return fmt::format("{},{:.10g},{:.10g}\n", name, reported(s.setup->objectives[0], f[0]),
+                     reported(s.setup->objectives[1], f[1]));
+}
+
+std::string front_csv(const Study& s, const ParetoFront& front) {
+  std::string out;
+  for (const DesignVariable& v : s.setup->space.variables()) out += v.name + ",";
+  for (std::size_t k = 0; k < s.setup->objectives.size(); ++k)
+    out += column_name(s.setup->objectives[k]) + (k + 1 < s.setup->objectives.size() ? "," : "\n");
+  std::vector<std::size_t> order(front.f.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return front.f[a] < front.f[b]; });
+  for (std::size_t i : order) {
+    for (double v : s.setup->space.values(front.x[i])) out += fmt::format("{:.10g},", v);
+    for (std::size_t k = 0; k < front.f[i].size(); ++k)
+      out += fmt::format("{:.10g}{}", reported(s.setup->objectives[k], front.f[i][k]),
+                         k + 1 < front.f[i].size() ? "," : "\n");
+  }
+  return out;
+}
+
+// The first two objectives against each other, the baseline and the named designs marked.
+std::string plot_script(const Study& s) {
+  const auto& o = s.setup->objectives;
+  auto label = [](TradeoffObjective t) {
+    switch (t) {
+      case TradeoffObjective::critical_speed: return std::string("critical speed (m/s)");
+      case TradeoffObjective::wear_work: return std::string("wear work (baseline = 1)");
+      case TradeoffObjective::peak_flange_force: return std::string("peak flange force (baseline = 1)");
+    }
+    return std::string();
+  };
+  const std::size_t nv = s.setup->space.size();
+  const std::size_t cx = nv + 1, cy = nv + 2;  // gnuplot columns of the first two objectives
+  // Left: the front among the base design and the compared cars; right: the front alone,
+  // whose spread may be small beside them.
+  return fmt::format(R"(set terminal pngcairo size 1300,560 noenhanced
+set datafile separator ','
+set grid
+set output 'front.png.part'
+set multiplot layout 1,2 title "{0}"
+set xlabel '{1}'
+set ylabel '{2}'
+set key top right
+plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-dominated designs', \
+     'baseline.csv' every ::1 using 2:3 with points pt 5 ps 1.8 lc rgb 'red' title 'base design', \
+     'marked.csv' every ::1 using 2:3 with points pt 9 ps 2 lc rgb 'black' title 'compared cars', \
+     '' every ::1 using 2:3:1 with labels offset 0,-1.5 notitle
+set title 'the front'
+set key bottom right
+set offsets graph 0.08, graph 0.08, graph 0.1, graph 0.05
+plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
+     'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes', \
+     '' every ::1 using 2:3:1 with labels offset 0,1.5 notitle
+unset multiplot
+unset output
+set terminal pngcairo size 900,540 noenhanced
+set output 'hypervolume.png.part'
+set title 'hypervolume of the front against the reference point'
+set xlabel 'generation'
+set ylabel 'hypervolume'
+unset key
+plot 'generations.csv' every ::1 using 1:3 with linespoints pt 7 ps 0.6 lw 2
+unset output
+)",
+                     s.name, label(o[0]), label(o[1]), cx, cy);
+}
+
+}  // namespace
+
+int run_pareto(const ParetoArgs& a) {
+  if (MpiSession::rank() != 0) return serve_study(a.study, a.overrides, StudyKind::pareto);
+  Study s;
+  try {
+    s = read_study(a.study, a.overrides, StudyKind::pareto);
+  } catch (const std::exception& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    const CurvingProblem problem(s.setup, s.constrained);
+    const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
+    RunDirectory dir(a.out, "pareto");
+    const auto db = open_evaluations(dir.path(), a.resume);
+    resume_on_interrupt(resume_command("pareto", a, dir.path()));
+    CachedProblem cached(spread, db);
+    const std::vector<double> baseline = cached.fitness(s.setup->space.baseline_unit());
+
+    nlohmann::json marked = nlohmann::json::array();
+    std::string marked_csv = points_header(s);
+    for (const auto& [name, car] : s.marked) {
+      std::string details;
+      const std::vector<double> f = problem.vehicle_fitness(car, details);
+      marked.push_back({{"name", name}, {"objectives", objectives_json(s, f)}, {"details", details}});
+      marked_csv += point_row(s, name, f);
+    }
+
+    std::string generations = "generation,evaluations,hypervolume\n";
+    const ParetoFront front = pareto_front(cached, s.pareto, s.reference, [&](unsigned g, double hv, long n) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cerr << fmt::format("truckopt: generation {}: hypervolume {:.6g}, {} evaluations, {:.1f} s\n", g, hv, n, t);
+      generations += fmt::format("{},{},{:.10g}\n", g, n, hv);
+    });
+    if (front.f.empty()) throw std::runtime_error("pareto: no design was evaluated");
+
+    nlohmann::json j;
+    j["tool"] = tool_version();
+    j["study"] = s.name;
+    j["algorithm"] = {{"name", to_string(s.pareto.algorithm)}, {"population", s.pareto.population},
+                      {"generations", s.pareto.generations}, {"seed", s.pareto.seed},
+                      {"constraint_penalty", s.pareto.penalty}};
+    j["reference_point"] = objectives_json(s, s.reference);
+    j["hypervolume"] = front.hypervolume.back();
+    j["hypervolume_per_generation"] = front.hypervolume;
+    j["hypervolume_units"] = "of the minimised objectives: -critical speed in m/s, curving metrics / baseline";
+    j["evaluations"] = {{"asked", front.evaluations}, {"computed", cached.computed()},
+                        {"reused", cached.reused()}, {"mpi_ranks", MpiSession::size()},
+                        {"threads_per_rank", s.setup->threads}};
+    j["front_size"] = front.f.size();
+    j["marked"] = marked;
+    j["baseline"] = design_json(s, s.setup->space.baseline_unit(), baseline);
+    const std::size_t kn = knee(front.f);
+    j["knee"] = design_json(s, front.x[kn], front.f[kn]);
+    dir.write("knee.yaml", design_yaml(s, s.setup->space.values(front.x[kn]),
+                                       "The knee of the front of study '" + s.name + "' on its first scenario."));
+    std::string named = points_header(s) + point_row(s, "knee", front.f[kn]);
+    nlohmann::json extremes = nlohmann::json::object();
+    for (std::size_t k = 0; k < s.setup->objectives.size(); ++k) {
+      const std::string name = "best_" + to_string(s.setup->objectives[k]);
+      const std::size_t i = extreme(front.f, k);
+      extremes[name] = design_json(s, front.x[i], front.f[i]);
+      dir.write(name + ".yaml", design_yaml(s, s.setup->space.values(front.x[i]),
+                                            "The design of the front of study '" + s.name + "' with the " +
+                                                (s.setup->objectives[k] == TradeoffObjective::critical_speed
+                                                     ? std::string("highest critical speed")
+                                                     : "lowest " + to_string(s.setup->objectives[k])) +
+                                                ", on its first scenario."));
+      named += point_row(s, name, front.f[i]);
+    }
+    j["extremes"] = extremes;
+    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    dir.write("front.csv", front_csv(s, front));
+    dir.write("generations.csv", generations);
+    dir.write("named.csv", named);
+    dir.write("baseline.csv", points_header(s) + point_row(s, "base design", baseline));
+    dir.write("marked.csv", marked_csv);
+    dir.write("summary.json", j.dump(2) + "\n");
+    if (!a.no_figures) dir.draw(plot_script(s), {"front.png", "hypervolume.png"});
+    write_html_report(dir.path());
+    std::cout << fmt::format("{}: {} non-dominated designs, hypervolume {:.6g} ({} evaluations computed, {} reused, "
+                             "{} rank(s)); results in {}\n",
+                             s.name, front.f.size(), front.hypervolume.back(), cached.computed(), cached.reused(),
+                             MpiSession::size(), dir.path());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace truckopt

@@ -1,0 +1,79 @@
+#include "cli/simulate_command.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "input/catalog.hpp"
+#include "input/config.hpp"
+#include "curving.hpp"
+#include "output/report.hpp"
+#include "output/html_report.hpp"
+#include "output/run_directory.hpp"
+#include "analysis/simulation.hpp"
+
+namespace truckopt {
+
+int run_simulate(const SimulateArgs& args) {
+  CurveEntryCase c;
+  try {
+    const std::string source = args.file.empty() ? "<embedded baseline>" : args.file;
+    c = read_case_from_cli(args.file, args.overrides);
+    if (!args.integrator.empty() &&
+        !parse_integrator(args.integrator, c.simulation.integrator))
+      throw ConfigError("--integrator '" + args.integrator +
+                        "': expected bdf, adaptive, rk4 or rk4-thesis");
+    if (args.dt) {
+      if (!(*args.dt > 0.0)) throw ConfigError("--dt must be a positive number of seconds");
+      if (c.simulation.integrator == IntegratorKind::adaptive ||
+          c.simulation.integrator == IntegratorKind::bdf)
+        throw ConfigError("--dt applies to --integrator rk4 or rk4-thesis");
+      c.simulation.rk4_step = *args.dt;
+      c.simulation.thesis_off_flange_step = *args.dt;
+      c.simulation.thesis_on_flange_step = 0.25 * *args.dt;
+    }
+    std::string why;
+    if (!c.simulation.IsValid(&why)) throw ConfigError(source + ": run: " + why);
+    if (needs_fixed_step(c.simulation.integrator, c.vehicle))
+      throw ConfigError(source + ": key 'vehicle.wheel_rail.rail_lateral_damping': zero "
+                        "(quasi-static rails) needs run.integrator rk4 or rk4-thesis");
+  } catch (const ConfigError& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+
+  try {
+    const FreightCar car = c.make_car();
+    if (!c.initial) {
+      Workspace ws;
+      c.initial = car.centred_equilibrium(ws);
+    }
+    const SimulationResult r = simulate(car, *c.initial, c.simulation);
+    const CurvingSummary s = summarize_curving(r.samples);
+    RunDirectory dir(args.out, "simulate");
+    dir.write("config.resolved.yaml", resolved_yaml(c));
+    dir.write("version.txt", tool_version() + "\n");
+    dir.write("timeseries.csv", timeseries_csv(r));
+    dir.write("summary.json", summary_json(c, r, s));
+    if (!args.no_figures) write_figures(dir);
+
+    std::cout << fmt::format("{}: {} after {:.3f} s simulated ({:.3f} s wall, {} rhs evaluations)\n",
+                             c.name, r.status == RunStatus::ok ? "ok" : r.message, r.sim_time,
+                             r.wall_time, r.stats.rhs_evaluations);
+    for (int i = 0; i < kWheelsetCount; ++i) {
+      const WheelsetCurving& w = s.wheelsets[i];
+      std::cout << fmt::format(
+          "  wheelset {}: peak flange force {:8.1f} N, peak AoA {:7.3f} mrad, peak L/V {:5.3f}, "
+          "wear work {:9.1f} J\n",
+          i + 1, w.peak_flange_force, 1000 * w.peak_angle_of_attack, w.peak_l_over_v, w.wear_work);
+    }
+    write_html_report(dir.path());
+    std::cout << "  results in " << dir.path() << "\n";
+    return r.status == RunStatus::ok ? 0 : 1;
+  } catch (const std::exception& e) {  // contact tables built from files, output folders
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace truckopt

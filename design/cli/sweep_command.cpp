@@ -1,0 +1,452 @@
+#include "cli/sweep_command.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "input/catalog.hpp"
+#include "channels.hpp"
+#include "input/config.hpp"
+#include "curving.hpp"
+#include "parallel.hpp"
+#include "output/html_report.hpp"
+#include "output/run_directory.hpp"
+#include "analysis/simulation.hpp"
+#include "input/study.hpp"
+#include "input/yaml_section.hpp"
+
+namespace truckopt {
+
+std::string SweepPoint::label() const {
+  std::string s;
+  for (const auto& [key, value] : settings) {
+    const auto dot = key.rfind('.');
+    s += (s.empty() ? "" : "; ") + (dot == std::string::npos ? key : key.substr(dot + 1)) + "=" + value;
+  }
+  return s.empty() ? "base" : s;
+}
+
+namespace {
+
+bool case_exists(const std::string& name) {
+  for (const CatalogEntry& e : catalog())
+    if (e.name == name) return true;
+  return std::filesystem::is_regular_file(name);
+}
+
+std::string catalog_names() {
+  std::string n;
+  for (const CatalogEntry& e : catalog()) n += std::string(n.empty() ? "" : ", ") + e.name;
+  return n;
+}
+
+struct Metric {
+  std::string column;
+  double (*of)(const CurvingSummary&, int wheelset);
+  int wheelset = 0;  // for the per-wheelset metrics
+  double value(const CurvingSummary& s) const { return of(s, wheelset); }
+};
+
+const std::vector<Metric>& metrics() {
+  static const std::vector<Metric> m = [] {
+    std::vector<Metric> v;
+    const std::pair<const char*, double (*)(const CurvingSummary&, int)> per_wheelset[] = {
+        {"peak_flange_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_flange_force; }},
+        {"peak_wheel_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_wheel_lateral_force; }},
+        {"peak_net_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_net_lateral_force; }},
+        {"peak_aoa_rad", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_angle_of_attack; }},
+        {"peak_lateral_m", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_lateral; }},
+        {"peak_lv", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_l_over_v; }},
+        {"wear_work_J", [](const CurvingSummary& s, int i) { return s.wheelsets[i].wear_work; }},
+    };
+    for (int i = 0; i < kWheelsetCount; ++i)
+      for (const auto& [name, f] : per_wheelset) v.push_back({fmt::format("ws{}_{}", i + 1, name), f, i});
+    // The wheelset index is unused for the car's totals.
+    v.push_back({"peak_flange_force_N", [](const CurvingSummary& s, int) { return s.peak_flange_force; }});
+    v.push_back({"total_wear_work_J", [](const CurvingSummary& s, int) { return s.total_wear_work; }});
+    return v;
+  }();
+  return m;
+}
+
+// Values of one swept key: a list, or {from, to, count, unit}.
+std::vector<std::string> read_values(Section& grid, const std::string& key) {
+  const YAML::Node v = grid.raw(key);
+  std::vector<std::string> out;
+  if (v.IsSequence()) {
+    for (const YAML::Node& x : v) {
+      if (!x.IsScalar()) grid.fail(key, x, "expected a list of values");
+      out.push_back(x.Scalar());
+    }
+  } else if (v.IsMap()) {
+    Section r(v, grid.full(key), grid.source());
+    const double from = r.quantity("from", dim::none, Bound::any);
+    const double to = r.quantity("to", dim::none, Bound::any);
+    if (!r.has("count")) r.fail("count", v, "missing");
+    const int n = r.whole_number_or("count", 2, 1000, 0);
+    const std::string unit = r.text_or("unit", "");
+    r.finish();
+    for (int k = 0; k < n; ++k) {
+      const double x = from + (to - from) * k / (n - 1);
+      out.push_back(fmt::format("{:.6g}", x) + (unit.empty() ? "" : " " + unit));
+    }
+  } else {
+    grid.fail(key, v, "expected a list of values or {from, to, count, unit}");
+  }
+  if (out.empty()) grid.fail(key, v, "expected at least one value");
+  return out;
+}
+
+// A name or a list of names under `key`, each one `known` accepts.
+template <class Known>
+std::vector<std::string> names(Section& section, const std::string& key, Known known, const std::string& what) {
+  const YAML::Node v = section.raw(key);
+  std::vector<YAML::Node> nodes;
+  if (v.IsSequence())
+    for (const YAML::Node& c : v) nodes.push_back(c);
+  else
+    nodes.push_back(v);
+  std::vector<std::string> out;
+  for (const YAML::Node& c : nodes) {
+    if (!c.IsScalar() || !known(c.Scalar())) section.fail(key, c, what);
+    out.push_back(c.Scalar());
+  }
+  return out;
+}
+
+bool listed(const std::vector<std::string>& list, const std::string& x) {
+  return std::find(list.begin(), list.end(), x) != list.end();
+}
+
+// The leading number of a value as written ("150 ft" -> 150), if it has one.
+std::optional<double> leading_number(const std::string& text) {
+  std::istringstream in(text);
+  double x;
+  if (in >> x) return x;
+  return std::nullopt;
+}
+
+struct PointResult {
+  RunStatus status = RunStatus::ok;
+  std::string message;
+  CurvingSummary curving;
+  std::vector<Observation> kept;  // samples, when time histories are kept
+  double sim_time = 0.0, wall_time = 0.0;
+};
+
+std::string csv_escape(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+const std::vector<std::string>& sweep_metric_columns() {
+  static const std::vector<std::string> c = [] {
+    std::vector<std::string> v;
+    for (const Metric& m : metrics()) v.push_back(m.column);
+    return v;
+  }();
+  return c;
+}
+
+Sweep read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node doc = load_yaml_file(path);
+  for (const std::string& o : overrides) apply_override(doc, o, path);
+  Section root(doc, "", path);
+  Sweep s;
+  s.source = path;
+  s.name = root.text("name");
+  s.base = root.text_or("base", "baseline");
+  if (root.has("base") && !case_exists(s.base))
+    root.fail("base", doc["base"], "expected a catalog case (" + catalog_names() + ") or a case file");
+  if (root.has("set")) {
+    const YAML::Node set = root.raw("set");
+    if (!set.IsMap()) root.fail("set", set, "expected a mapping of key: value");
+    for (const auto& kv : set) {
+      if (!kv.second.IsScalar()) root.fail("set", kv.second, "expected a value");
+      s.fixed.push_back(kv.first.as<std::string>() + "=" + kv.second.Scalar());
+    }
+  }
+  const bool grid = root.has("grid"), list = root.has("list");
+  if (grid == list) throw ConfigError(where(path, doc) + ": expected one of 'grid' or 'list'");
+  Section values = root.child(grid ? "grid" : "list");
+  std::vector<std::vector<std::string>> columns;
+  for (const std::string& key : values.keys()) {
+    s.keys.push_back(key);
+    columns.push_back(read_values(values, key));
+    if (key == "base")
+      for (std::size_t i = 0; i < columns.back().size(); ++i)
+        if (!case_exists(columns.back()[i]))
+          values.fail(key, doc[grid ? "grid" : "list"][key][i],
+                      "expected a catalog case (" + catalog_names() + ") or a case file");
+  }
+  if (s.keys.empty()) root.fail(grid ? "grid" : "list", doc[grid ? "grid" : "list"], "expected at least one key");
+  if (grid) {
+    std::vector<std::size_t> at(columns.size(), 0);
+    for (;;) {
+      SweepPoint p;
+      for (std::size_t k = 0; k < columns.size(); ++k) p.settings.push_back({s.keys[k], columns[k][at[k]]});
+      s.points.push_back(p);
+      std::size_t k = columns.size();
+      while (k-- > 0) {
+        if (++at[k] < columns[k].size()) break;
+        at[k] = 0;
+      }
+      if (k == static_cast<std::size_t>(-1)) break;
+    }
+  } else {
+    for (std::size_t k = 1; k < columns.size(); ++k)
+      if (columns[k].size() != columns[0].size())
+        values.fail(s.keys[k], doc["list"][s.keys[k]],
+                    fmt::format("expected {} values, as many as '{}' has", columns[0].size(), s.keys[0]));
+    for (std::size_t i = 0; i < columns[0].size(); ++i) {
+      SweepPoint p;
+      for (std::size_t k = 0; k < columns.size(); ++k) p.settings.push_back({s.keys[k], columns[k][i]});
+      s.points.push_back(p);
+    }
+  }
+  if (root.has("keep"))
+    s.keep = names(root, "keep", [](const std::string& c) { return find_channel(c) != nullptr; },
+                   "unknown channel (known: " + channel_names() + ")");
+  if (root.has("plots")) {
+    const YAML::Node plots = root.raw("plots");
+    if (!plots.IsSequence()) root.fail("plots", plots, "expected a list of plots");
+    for (std::size_t i = 0; i < plots.size(); ++i) {
+      Section p(plots[i], fmt::format("plots[{}]", i), path);
+      SweepPlot plot;
+      if (p.has("history")) {
+        plot.history = names(p, "history", [&](const std::string& c) { return listed(s.keep, c); },
+                             "expected a channel listed under 'keep'");
+      } else {
+        plot.x = p.text("x");
+        if (!listed(s.keys, plot.x)) p.fail("x", plots[i]["x"], "expected a swept key");
+        plot.y = names(p, "y", [](const std::string& c) { return listed(sweep_metric_columns(), c); },
+                       "unknown metric (e.g. ws1_peak_flange_force_N, total_wear_work_J)");
+      }
+      p.finish();
+      s.plots.push_back(plot);
+    }
+  }
+  s.threads = root.whole_number_or("threads", 1, 256, 1);
+  root.finish();
+  return s;
+}
+
+namespace {
+
+// Every point's case, read before anything runs so that a bad value stops the study.
+std::vector<CurveEntryCase> point_cases(const Sweep& s) {
+  std::vector<CurveEntryCase> cases;
+  for (const SweepPoint& p : s.points) {
+    std::string base = s.base;
+    for (const auto& [key, value] : p.settings)
+      if (key == "base") base = value;
+    YAML::Node doc = YAML::Clone(load_case_document(base));
+    const std::string source = s.source + " [" + p.label() + "]";
+    for (const std::string& o : s.fixed) apply_override(doc, o, source);
+    for (const auto& [key, value] : p.settings)
+      if (key != "base") apply_override(doc, key + "=" + value, source);
+    cases.push_back(read_case(doc, source));
+  }
+  return cases;
+}
+
+std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) {
+  std::string out = "point";
+  for (const std::string& k : s.keys) out += "," + csv_escape(k) + "," + csv_escape(k + " (number)");
+  out += ",status";
+  for (const std::string& m : sweep_metric_columns()) out += "," + m;
+  out += "\n";
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    out += std::to_string(i + 1);
+    for (const auto& [key, value] : s.points[i].settings) {
+      const auto x = leading_number(value);
+      out += "," + csv_escape(value) + "," + (x ? fmt::format("{:.10g}", *x) : std::string());
+    }
+    const PointResult& r = results[i];
+    out += "," + std::string(r.status == RunStatus::ok ? "ok" : to_string(r.status));
+    for (const Metric& m : metrics())
+      out += fmt::format(",{:.10g}", m.value(r.curving));
+    out += "\n";
+  }
+  return out;
+}
+
+// One kept channel of every point on a common time grid (empty past a point's end).
+std::string history_csv(const Sweep& s, const std::vector<PointResult>& results,
+                        const Channel& c) {
+  double end = 0.0, dt = 1e300;
+  for (const PointResult& r : results)
+    if (r.kept.size() > 1) {
+      end = std::max(end, r.kept.back().time);
+      dt = std::min(dt, r.kept[1].time - r.kept[0].time);
+    }
+  std::string out = "time_s";
+  for (const SweepPoint& p : s.points) out += "," + csv_escape(p.label());
+  out += "\n";
+  if (!(dt < 1e300)) return out;
+  const long n = std::lround(end / dt);
+  for (long k = 0; k <= n; ++k) {
+    const double t = k * dt;
+    out += fmt::format("{:.6g}", t);
+    for (const PointResult& r : results)
+      out += r.kept.empty() || t > r.kept.back().time + 1e-9
+                 ? std::string(",")
+                 : fmt::format(",{:.8g}", channel_at(r.kept, c, t));
+    out += "\n";
+  }
+  return out;
+}
+
+std::string plots_script(const Sweep& s, std::vector<std::string>& figures) {
+  std::string g = "set terminal pngcairo size 900,560 noenhanced\nset datafile separator ','\n"
+                  "set grid\nset key below\nset format x '%g'\n";
+  const int metric_base = 2 + 2 * static_cast<int>(s.keys.size()) + 1;  // first metric column
+  for (std::size_t n = 0; n < s.plots.size(); ++n) {
+    const SweepPlot& p = s.plots[n];
+    const std::string figure = fmt::format("plot-{}.png", n + 1);
+    figures.push_back(figure);
+    g += fmt::format("set output '{}.part'\n", figure);
+    if (!p.history.empty()) {
+      const Channel& c = *find_channel(p.history[0]);
+      g += fmt::format("set title '{}'\nset xlabel 'time (s)'\nset ylabel '{}{}'\n", s.name,
+                       p.history.size() == 1 ? p.history[0] : std::string("value"),
+                       c.unit.empty() ? "" : " (" + c.unit + ")");
+      std::string plot = "plot ";
+      for (const std::string& h : p.history)
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+          const std::string title = s.points.size() == 1 ? h
+                                    : p.history.size() == 1 ? s.points[i].label()
+                                                            : h + " " + s.points[i].label();
+          plot += fmt::format("{}'history-{}.csv' using 1:{} with lines lw 2 title '{}'",
+                              plot.size() > 5 ? ", " : "", h, i + 2, title);
+        }
+      g += plot + "\n";
+      continue;
+    }
+    int xk = 0;
+    while (s.keys[static_cast<std::size_t>(xk)] != p.x) ++xk;
+    const int value_col = 2 + 2 * xk, number_col = value_col + 1;
+    bool numeric = true;
+    for (const SweepPoint& pt : s.points) numeric = numeric && leading_number(pt.settings[static_cast<std::size_t>(xk)].second);
+    // The unit written after the numbers, when every point has the same one.
+    std::string unit;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const std::string& v = s.points[i].settings[static_cast<std::size_t>(xk)].second;
+      std::istringstream in(v);
+      double x;
+      std::string u;
+      in >> x >> u;
+      if (i == 0) unit = u;
+      if (u != unit) unit.clear();
+    }
+    g += fmt::format("set title '{}'\nset xlabel '{}{}'\nset ylabel '{}'\n", s.name, p.x,
+                     numeric && !unit.empty() ? " (" + unit + ")" : "",
+                     p.y.size() == 1 ? p.y[0] : std::string("value (SI)"));
+    // Points whose run stopped early (off the contact table, ...) are drawn apart: their
+    // peaks are only up to the stop.
+    const int status_col = metric_base - 1;
+    std::string plot = "plot ";
+    for (std::size_t k = 0; k < p.y.size(); ++k) {
+      int col = metric_base;
+      while (sweep_metric_columns()[static_cast<std::size_t>(col - metric_base)] != p.y[k]) ++col;
+      const std::string x = numeric ? std::to_string(number_col) : "0";
+      const std::string ticks = numeric ? "" : fmt::format(":xticlabels({})", value_col);
+      plot += fmt::format(
+          "{}'points.csv' using {}:(strcol({}) eq 'ok' ? column({}) : NaN){} with linespoints lw 2 "
+          "pt 7 lc {} title '{}', 'points.csv' using {}:(strcol({}) eq 'ok' ? NaN : column({})) "
+          "with points pt 6 ps 2 lc {} title '{} (run stopped early)'",
+          k ? ", " : "", x, status_col, col, ticks, k + 1, p.y[k], x, status_col, col, k + 1, p.y[k]);
+    }
+    g += plot + "\n";
+  }
+  return g;
+}
+
+}  // namespace
+
+int run_sweep(const StudyArgs& args) {
+  Sweep s;
+  std::vector<CurveEntryCase> cases;
+  try {
+    s = read_sweep(args.study, args.overrides);
+    cases = point_cases(s);
+  } catch (const ConfigError& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {  // a case's contact table from a bad profile file
+    std::cerr << "truckopt: " << args.study << ": " << e.what() << "\n";
+    return 2;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<PointResult> results(s.points.size());
+  parallel_for(s.points.size(), s.threads, [&](std::size_t i) {
+    const CurveEntryCase& c = cases[i];
+    const FreightCar car = c.make_car();
+    Workspace ws;
+    const State x0 = c.initial ? *c.initial : car.centred_equilibrium(ws);
+    SimulationResult r = simulate(car, x0, c.simulation);
+    PointResult& out = results[i];
+    out.status = r.status;
+    out.message = r.message;
+    out.curving = summarize_curving(r.samples);
+    out.sim_time = r.sim_time;
+    out.wall_time = r.wall_time;
+    if (!s.keep.empty()) out.kept = std::move(r.samples);
+    std::cerr << fmt::format("truckopt: point {}/{} ({}): {}\n", i + 1, s.points.size(),
+                             s.points[i].label(), r.status == RunStatus::ok ? "ok" : r.message);
+  });
+  try {
+    RunDirectory dir(args.out, "study");
+    dir.write("version.txt", tool_version() + "\n");
+    dir.write("points.csv", points_csv(s, results));
+    for (const std::string& k : s.keep)
+      dir.write("history-" + k + ".csv", history_csv(s, results, *find_channel(k)));
+    nlohmann::json j;
+    j["tool"] = tool_version();
+    j["study"] = s.name;
+    j["base"] = s.base;
+    j["threads"] = s.threads;
+    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      nlohmann::json p;
+      p["label"] = s.points[i].label();
+      for (const auto& [key, value] : s.points[i].settings) p["settings"][key] = value;
+      p["status"] = results[i].status == RunStatus::ok ? std::string("ok") : results[i].message;
+      p["sim_time_s"] = results[i].sim_time;
+      for (const Metric& m : metrics())
+        p["metrics"][m.column] = m.value(results[i].curving);
+      j["points"].push_back(p);
+    }
+    dir.write("summary.json", j.dump(2) + "\n");
+    for (std::size_t i = 0; i < cases.size(); ++i)
+      dir.write(fmt::format("point-{}.yaml", i + 1), resolved_yaml(cases[i]));
+    if (!args.no_figures && !s.plots.empty()) {
+      std::vector<std::string> figures;
+      const std::string script = plots_script(s, figures);
+      dir.draw(script, figures);
+    }
+    write_html_report(dir.path());
+    std::cout << fmt::format("{}: {} points", s.name, s.points.size()) << "\n  results in "
+              << dir.path() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
+  }
+  for (const PointResult& r : results)
+    if (r.status != RunStatus::ok) return 1;
+  return 0;
+}
+
+}  // namespace truckopt

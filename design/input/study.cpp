@@ -1,0 +1,257 @@
+#include "input/study.hpp"
+
+#include <fmt/format.h>
+
+#include "input/catalog.hpp"
+#include "input/config.hpp"
+#include "mpi_evaluation.hpp"
+#include "input/yaml_section.hpp"
+
+namespace truckopt {
+
+YAML::Node load_case_document(const std::string& name) {
+  for (const CatalogEntry& e : catalog())
+    if (name == e.name) return parse_yaml(catalog_yaml(name), name);
+  return load_yaml_file(name);
+}
+
+std::string column_name(TradeoffObjective o) {
+  switch (o) {
+    case TradeoffObjective::critical_speed: return "critical_speed_m_s";
+    case TradeoffObjective::wear_work: return "wear_work_ratio";
+    case TradeoffObjective::peak_flange_force: return "peak_flange_force_ratio";
+  }
+  return "?";
+}
+
+namespace {
+
+// objectives: [critical_speed, wear_work, ...], aggregate:, pareto: {algorithm, population,
+// generations, seed, penalty, reference: {objective: value}}.
+void read_tradeoff(Section& root, const std::string& path, const std::vector<Scenario>& scenarios,
+                   CurvingProblemSetup& setup, Study& s) {
+  const YAML::Node list = root.raw("objectives");
+  if (!list.IsSequence() || list.size() < 2 || list.size() > 3)
+    root.fail("objectives", list, "expected a list of two or three of critical_speed, wear_work, peak_flange_force");
+  for (const YAML::Node& n : list) {
+    const std::string o = n.IsScalar() ? n.Scalar() : "";
+    TradeoffObjective t;
+    if (o == "critical_speed") t = TradeoffObjective::critical_speed;
+    else if (o == "wear_work") t = TradeoffObjective::wear_work;
+    else if (o == "peak_flange_force") t = TradeoffObjective::peak_flange_force;
+    else root.fail("objectives", n, "expected critical_speed, wear_work or peak_flange_force");
+    if (std::count(setup.objectives.begin(), setup.objectives.end(), t))
+      root.fail("objectives", n, "names an objective twice");
+    setup.objectives.push_back(t);
+  }
+  const std::string a = root.text_or("aggregate", "weighted_sum");
+  if (a != "weighted_sum" && a != "worst_case" && a != "ks")
+    root.fail("aggregate", root.raw("aggregate"), "expected weighted_sum, worst_case or ks");
+  setup.aggregate = a == "worst_case" ? Aggregate::worst_case : a == "ks" ? Aggregate::ks : Aggregate::weighted_sum;
+  setup.stability_table = scenarios.front().contact;
+
+  if (root.has("marked")) {  // [{name, base}]: cars of other cases, on the same scenarios
+    const YAML::Node m = root.raw("marked");
+    if (!m.IsSequence()) root.fail("marked", m, "expected a list of {name, base}");
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      Section c(m[i], "marked[" + std::to_string(i) + "]", path);
+      const std::string base = c.text("base");
+      s.marked.push_back({c.text_or("name", base), read_case(load_case_document(base), base).vehicle});
+      c.finish();
+    }
+  }
+  Section p = root.child("pareto");
+  const std::string alg = p.text_or("algorithm", to_string(s.pareto.algorithm));
+  if (!parse_multi_objective_algorithm(alg, s.pareto.algorithm))
+    p.fail("algorithm", p.raw("algorithm"), "expected nsga2, moead or nspso");
+  s.pareto.population = static_cast<unsigned>(p.quantity_or("population", dim::none, Bound::positive, s.pareto.population));
+  if (s.pareto.algorithm == MultiObjectiveAlgorithm::nsga2 && (s.pareto.population < 8 || s.pareto.population % 4))
+    p.fail("population", p.raw("population"), "NSGA-II needs a multiple of 4, at least 8");
+  if (s.pareto.population < 3) p.fail("population", p.raw("population"), "expected at least 3");
+  s.pareto.generations = static_cast<unsigned>(p.quantity_or("generations", dim::none, Bound::non_negative, s.pareto.generations));
+  s.pareto.seed = static_cast<unsigned>(p.quantity_or("seed", dim::none, Bound::non_negative, s.pareto.seed));
+  s.pareto.penalty = p.quantity_or("penalty", dim::none, Bound::non_negative, s.pareto.penalty);
+  Section ref = p.child("reference");
+  for (TradeoffObjective o : setup.objectives) {
+    const std::string key = to_string(o);
+    s.reference.push_back(o == TradeoffObjective::critical_speed ? -ref.quantity(key, dim::speed, Bound::non_negative)
+                                                                 : ref.quantity(key, dim::none, Bound::positive));
+  }
+  ref.finish();
+  p.finish();
+}
+
+}  // namespace
+
+DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale) {
+  DesignVariable dv;
+  dv.path = v.text("path");
+  try {
+    dv.member = vehicle_parameter(dv.path);
+  } catch (const ConfigError& e) {
+    v.fail("path", v.raw("path"), e.what());
+  }
+  const Dimension d = vehicle_parameter_dimension(dv.path);
+  dv.name = v.text_or("name", dv.path);
+  dv.lower = v.quantity("lower", d, Bound::any);
+  dv.upper = v.quantity("upper", d, Bound::any);
+  const std::string scale = v.text_or("scale", default_scale);
+  if (scale != "linear" && scale != "log") v.fail("scale", v.raw("scale"), "expected linear or log");
+  dv.log_scale = scale == "log";
+  VehicleParams copy = base;
+  dv.baseline = dv.member(copy);
+  std::string why;
+  if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
+  return dv;
+}
+
+CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
+                                  const std::string& path, std::vector<std::string>& sets) {
+  if (sc.has("set")) {
+    const YAML::Node set = sc.raw("set");
+    if (!set.IsMap()) sc.fail("set", set, "expected a mapping of case keys to values");
+    for (const auto& kv : set) sets.push_back(kv.first.as<std::string>() + "=" + kv.second.as<std::string>());
+  }
+  // A scenario may take its track, speed and contact (new or worn profiles) from another
+  // case; the car is always the study's.
+  YAML::Node doc = YAML::Clone(base);
+  std::string source = base_source;
+  if (sc.has("base")) {
+    source = sc.text("base");
+    doc = load_case_document(source);
+  }
+  for (const std::string& o : sets) apply_override(doc, o, path);
+  return read_case(doc, source);
+}
+
+Scenario make_scenario(const std::string& name, const CurveEntryCase& c) {
+  Scenario x;
+  x.name = name;
+  x.track = c.track;
+  x.run = c.run;
+  x.simulation = c.simulation;
+  x.contact = std::make_shared<const ContactTable>(c.contact_table, c.contact.flange_contact_angle);
+  return x;
+}
+
+Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind) {
+  YAML::Node root_node = load_yaml_file(path);
+  for (const std::string& o : overrides) apply_override(root_node, o, path);
+  Section root(root_node, "", path);
+  Study s;
+  s.name = root.text_or("name", "study");
+  const std::string base = root.text("base");
+  s.base_source = base;
+  s.base = load_case_document(base);
+  const CurveEntryCase base_case = read_case(YAML::Clone(s.base), s.base_source);
+
+  std::vector<DesignVariable> vars;
+  const YAML::Node design = root.raw("design");
+  if (!design.IsSequence() || design.size() == 0)
+    root.fail("design", design, "expected a list of design variables");
+  for (std::size_t i = 0; i < design.size(); ++i) {
+    Section v(design[i], "design[" + std::to_string(i) + "]", path);
+    vars.push_back(read_design_variable(v, base_case.vehicle, "linear"));
+    v.finish();
+  }
+
+  std::vector<Scenario> scenarios;
+  const YAML::Node list = root.raw("scenarios");
+  if (!list.IsSequence() || list.size() == 0) root.fail("scenarios", list, "expected a list of scenarios");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Section sc(list[i], "scenarios[" + std::to_string(i) + "]", path);
+    std::vector<std::string> sets;
+    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets);
+    Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
+    x.weight = sc.quantity_or("weight", dim::none, Bound::non_negative, 1.0);
+    sc.finish();
+    scenarios.push_back(x);
+    s.scenario_overrides.push_back({x.name, sets});
+  }
+
+  auto setup = std::make_shared<CurvingProblemSetup>(base_case.vehicle, DesignSpace(vars), scenarios);
+  if (kind == StudyKind::optimize) {
+    if (root.has("objective")) {
+      Section obj = root.child("objective");
+      const std::string metric = obj.text_or("metric", "wear_work");
+      if (metric != "wear_work" && metric != "peak_flange_force")
+        obj.fail("metric", obj.raw("metric"), "expected wear_work or peak_flange_force");
+      setup->metric = metric == "wear_work" ? CurvingMetric::wear_work : CurvingMetric::peak_flange_force;
+      const std::string a = obj.text_or("aggregate", "weighted_sum");
+      if (a != "weighted_sum" && a != "worst_case" && a != "ks")
+        obj.fail("aggregate", obj.raw("aggregate"), "expected weighted_sum, worst_case or ks");
+      setup->aggregate = a == "worst_case" ? Aggregate::worst_case : a == "ks" ? Aggregate::ks : Aggregate::weighted_sum;
+      setup->ks_rho = obj.quantity_or("ks_rho", dim::none, Bound::positive, setup->ks_rho);
+      obj.finish();
+    }
+    if (root.has("critical_speed")) {
+      Section cs = root.child("critical_speed");
+      setup->target_speed = cs.quantity("target", dim::speed, Bound::positive);
+      const std::string t = cs.text_or("treatment", "penalty");
+      if (t != "penalty" && t != "constraint")
+        cs.fail("treatment", cs.raw("treatment"), "expected penalty or constraint");
+      s.constrained = t == "constraint";
+      setup->speed_penalty_weight = cs.quantity_or("weight", dim::none, Bound::non_negative, setup->speed_penalty_weight);
+      cs.finish();
+      setup->stability_table = scenarios.front().contact;
+    }
+  } else {
+    read_tradeoff(root, path, scenarios, *setup, s);
+  }
+  if (root.has("l_over_v")) {  // the 50 ms sustained wheel L/V (AAR Chapter XI practice)
+    Section lv = root.child("l_over_v");
+    setup->l_over_v_limit = lv.quantity("limit", dim::none, Bound::positive);
+    const std::string t = lv.text_or("treatment", "penalty");
+    if (t != "penalty" && t != "constraint")
+      lv.fail("treatment", lv.raw("treatment"), "expected penalty or constraint");
+    s.constrained = s.constrained || t == "constraint";
+    lv.finish();
+  }
+  setup->threads = static_cast<int>(root.quantity_or("threads", dim::none, Bound::positive, 1));
+  s.setup = setup;
+  if (kind == StudyKind::optimize && root.has("solver")) {
+    Section so = root.child("solver");
+    const std::string alg = so.text_or("algorithm", to_string(s.solver.algorithm));
+    s.ipopt = alg == "ipopt";
+    if (!s.ipopt && !parse_nlopt_algorithm(alg, s.solver.algorithm))
+      so.fail("algorithm", so.raw("algorithm"),
+              "expected bobyqa, cobyla, sbplx, direct-l, crs2, isres, mlsl or ipopt");
+    s.solver.max_evaluations = static_cast<int>(
+        so.quantity_or("max_evaluations", dim::none, Bound::positive, s.solver.max_evaluations));
+    s.solver.seed = static_cast<unsigned>(so.quantity_or("seed", dim::none, Bound::non_negative, s.solver.seed));
+    so.finish();
+  }
+  root.finish();
+  return s;
+}
+
+int serve_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind) {
+  try {
+    const Study s = read_study(path, overrides, kind);
+    const CurvingProblem problem(s.setup, s.constrained);
+    serve_evaluations(problem);
+    return 0;
+  } catch (const std::exception&) {
+    return 2;  // rank 0 reads the same study and says what is wrong
+  }
+}
+
+std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment) {
+  return case_yaml(s.base, s.scenario_overrides.front().second, s.setup->space, values, comment);
+}
+
+std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
+                      const std::vector<double>& values, const std::string& comment) {
+  YAML::Node doc = YAML::Clone(base);
+  for (const std::string& o : overrides) apply_override(doc, o, "study");
+  const auto& vars = space.variables();
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    apply_override(doc, vars[i].path + "=" + fmt::format("{:.17g}", values[i]), "study");
+  YAML::Emitter e;
+  e << YAML::Comment(comment);
+  e << doc;
+  return std::string(e.c_str()) + "\n";
+}
+
+
+}  // namespace truckopt

@@ -1,0 +1,71 @@
+// A design study YAML, as `truckopt optimize` and `truckopt pareto` read it: the base case,
+// the design variables, the scenario set, the objective(s) and the solver. Both commands
+// share everything but their last section (solver: or pareto:).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "input/config.hpp"
+#include "curving_problem.hpp"
+#include "nlopt_solver.hpp"
+#include "pagmo_solver.hpp"
+#include "input/yaml_section.hpp"
+
+namespace truckopt {
+
+enum class StudyKind { optimize, pareto };
+
+struct Study {
+  std::string name;
+  YAML::Node base;  // the base case document
+  std::string base_source;
+  std::vector<std::pair<std::string, std::vector<std::string>>> scenario_overrides;
+  std::shared_ptr<CurvingProblemSetup> setup;
+  bool constrained = false;
+  // optimize: solver:
+  NloptOptions solver;
+  bool ipopt = false;  // solver.algorithm: ipopt
+  // pareto: objectives: and pareto:
+  MultiObjectiveOptions pareto;
+  std::vector<double> reference;  // in the minimised objectives (critical speed as -v_c)
+  // Cars to mark beside the front (e.g. the conventional truck), from other cases.
+  std::vector<std::pair<std::string, VehicleParams>> marked;
+};
+
+// The pieces every study format shares (optimize, pareto, calibrate):
+// A case document: a catalog entry by name, or a YAML file.
+YAML::Node load_case_document(const std::string& name);
+// A design variable {name, path, lower, upper, scale} on `base`'s vehicle.
+DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale);
+// A scenario's case: `base` (or the scenario's own `base:` case) with its `set:` overrides,
+// which are also returned in `sets`.
+CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
+                                  const std::string& path, std::vector<std::string>& sets);
+Scenario make_scenario(const std::string& name, const CurveEntryCase& c);
+// `base` with `overrides` and `values` set on `space`'s variables, as case YAML.
+std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
+                      const std::vector<double>& values, const std::string& comment);
+
+// Throws ConfigError naming file, line and key.
+Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind);
+
+// The base case with the first scenario's overrides and the design's values (physical
+// units, in the design space's order): ready for `truckopt simulate`.
+std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment);
+
+// The work of an MPI rank other than 0: build the study's problem and evaluate its share
+// of every batch rank 0 sends. Returns the exit code (2 for a study rank 0 also refuses).
+int serve_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind);
+
+// An objective value as people read it: the critical speed positive, in m/s.
+inline double reported(TradeoffObjective o, double minimised) {
+  return o == TradeoffObjective::critical_speed ? -minimised : minimised;
+}
+// Its column name in front.csv.
+std::string column_name(TradeoffObjective o);
+
+}  // namespace truckopt

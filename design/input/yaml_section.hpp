@@ -1,0 +1,165 @@
+// Reading one YAML mapping of user input: keys with units and bounds, errors naming file,
+// line and key, and every key not read rejected (ConfigError, see config.hpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "input/config.hpp"
+#include "input/units.hpp"
+
+namespace truckopt {
+
+// "FILE:LINE:COLUMN" of a node, or "FILE: (--set)" for one an override created.
+inline std::string where(const std::string& source, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return source + ": (--set)";
+  return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+enum class Bound { any, non_negative, positive };
+
+// One mapping of the input: reads its keys with units and bounds, and rejects the keys it
+// did not read.
+class Section {
+ public:
+  Section(YAML::Node node, std::string path, std::string source)
+      : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+    if (!node_.IsMap())
+      throw ConfigError(where(source_, node_) + ": key '" + path_ + "': expected a mapping");
+    // YAML lets a later duplicate win silently; a case file must not.
+    std::set<std::string> seen;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second)
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': given twice");
+    }
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  // The mapping's keys in the order written.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k;
+    for (const auto& kv : node_) k.push_back(kv.first.as<std::string>());
+    return k;
+  }
+
+  double quantity(const std::string& key, Dimension d, Bound bound) {
+    const YAML::Node v = get(key);
+    return to_quantity(key, v, d, bound);
+  }
+  std::optional<double> optional_quantity(const std::string& key, Dimension d, Bound bound) {
+    if (!has(key)) return std::nullopt;
+    return quantity(key, d, bound);
+  }
+  double quantity_or(const std::string& key, Dimension d, Bound bound, double fallback) {
+    return has(key) ? quantity(key, d, bound) : fallback;
+  }
+  // A whole number in [lo, hi], or `fallback` when the key is absent.
+  int whole_number_or(const std::string& key, int lo, int hi, int fallback) {
+    if (!has(key)) return fallback;
+    const YAML::Node v = get(key);
+    const double x = to_quantity(key, v, dim::none, Bound::any);
+    if (x != std::floor(x) || x < lo || x > hi)
+      fail(key, v, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    return static_cast<int>(x);
+  }
+  std::string text(const std::string& key) {
+    const YAML::Node v = get(key);
+    if (!v.IsScalar()) fail(key, v, "expected a text value");
+    return v.Scalar();
+  }
+  std::string text_or(const std::string& key, const std::string& fallback) {
+    return has(key) ? text(key) : fallback;
+  }
+  Section child(const std::string& key) {
+    const YAML::Node v = get(key);
+    return Section(v, full(key), source_);
+  }
+  YAML::Node raw(const std::string& key) { return get(key); }
+
+  [[noreturn]] void fail(const std::string& key, const YAML::Node& at,
+                         const std::string& what) const {
+    std::string got;
+    if (at && at.IsScalar()) got = ", got '" + at.Scalar() + "'";
+    throw ConfigError(where(source_, at ? at : node_) + ": key '" + full(key) + "': " + what + got);
+  }
+
+  // Every key must have been read.
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) {
+        std::string best;
+        for (const std::string& u : used_)
+          if (!node_[u] && edit_distance(k, u) <= 3 && (best.empty() || edit_distance(k, u) < edit_distance(k, best)))
+            best = u;
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" +
+                          (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+      }
+    }
+  }
+  // Levenshtein distance, for suggesting the key meant.
+  static std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> d(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = d[0];
+      d[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t up = d[j];
+        d[j] = std::min({d[j] + 1, d[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = up;
+      }
+    }
+    return d[b.size()];
+  }
+
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& source() const { return source_; }
+
+ private:
+  YAML::Node get(const std::string& key) {
+    used_.insert(key);
+    const YAML::Node v = node_[key];
+    if (!v) {
+      // A missing key is often a misspelt one: name the misspelling, where it is.
+      for (const auto& kv : node_) {
+        const std::string k = kv.first.as<std::string>();
+        if (!used_.count(k) && edit_distance(k, key) <= 2)
+          throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key (did you mean '" +
+                            key + "'?)");
+      }
+      throw ConfigError(where(source_, node_) + ": key '" + full(key) + "': missing");
+    }
+    return v;
+  }
+
+  double to_quantity(const std::string& key, const YAML::Node& v, Dimension d, Bound bound) {
+    if (!v.IsScalar()) fail(key, v, "expected " + describe(d));
+    double x;
+    try {
+      x = parse_quantity(v.Scalar(), d);
+    } catch (const std::invalid_argument& e) {
+      // The parser's message already quotes the text.
+      const std::string what = e.what();
+      const std::string got = what.find(v.Scalar()) == std::string::npos ? ", got '" + v.Scalar() + "'" : "";
+      throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + what + " (expected " +
+                        describe(d) + ")" + got);
+    }
+    if (bound == Bound::positive && !(x > 0.0)) fail(key, v, "must be positive");
+    if (bound == Bound::non_negative && !(x >= 0.0)) fail(key, v, "must not be negative");
+    return x;
+  }
+
+  YAML::Node node_;
+  std::string path_, source_;
+  std::set<std::string> used_;
+};
+
+}  // namespace truckopt

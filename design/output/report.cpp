@@ -1,0 +1,111 @@
+#include "output/report.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "channels.hpp"
+
+namespace truckopt {
+
+std::string timeseries_csv(const SimulationResult& r) {
+  std::string out = "time_s,distance_m";
+  for (const Channel& c : channels()) out += "," + c.column();
+  out += "\n";
+  fmt::memory_buffer b;
+  for (const Observation& o : r.samples) {
+    fmt::format_to(std::back_inserter(b), "{:.6f},{:.6f}", o.time, o.distance);
+    for (const Channel& c : channels()) fmt::format_to(std::back_inserter(b), ",{:.6e}", c.value(o));
+    b.push_back('\n');
+  }
+  out.append(b.data(), b.size());
+  return out;
+}
+
+std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
+                         const CurvingSummary& s) {
+  using nlohmann::json;
+  json j;
+  j["tool"] = tool_version();
+  j["case"] = c.name;
+  j["status"] = r.status == RunStatus::ok ? std::string("ok") : r.message;
+  // A run that stopped (wheel lift, off the contact table, non-finite state) keeps its time
+  // histories up to the stop; they are marked here as partial.
+  j["time_histories"] = r.status == RunStatus::ok
+                            ? std::string("complete")
+                            : fmt::format("partial: to t = {:.6g} s of {:.6g} s ({})", r.sim_time,
+                                          c.simulation.duration, to_string(r.status));
+  j["sim_time_s"] = r.sim_time;
+  j["wall_time_s"] = r.wall_time;
+  j["rhs_evaluations"] = r.stats.rhs_evaluations;
+  j["integrator"] = {{"name", to_string(c.simulation.integrator)},
+                     {"accepted_steps", r.stats.accepted_steps},
+                     {"rejected_steps", r.stats.rejected_steps},
+                     {"restarts_at_events", r.stats.restarts},
+                     {"jacobians", r.stats.jacobians},
+                     {"event_evaluations", r.stats.event_evaluations},
+                     {"smallest_step_s", r.stats.accepted_steps ? r.stats.smallest_step : 0.0},
+                     {"largest_step_s", r.stats.largest_step}};
+  j["normal_force_nonconverged_evaluations"] = r.normal_force_nonconverged;
+  j["speed_mps"] = c.run.speed;
+  j["curve"] = {{"radius_m", std::isfinite(c.curve.radius) ? json(c.curve.radius) : json(nullptr)},
+                {"degree_of_curve_deg", c.curve.degree_of_curve * 180.0 / M_PI},
+                {"superelevation_rad", c.curve.superelevation},
+                {"cant_deficiency_rad", c.curve.cant_deficiency},
+                {"balancing_speed_mps", c.curve.balancing_speed}};
+  j["peak_flange_force_N"] = s.peak_flange_force;
+  j["total_wear_work_J"] = s.total_wear_work;
+  json ws = json::array();
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const WheelsetCurving& w = s.wheelsets[i];
+    ws.push_back({{"wheelset", i + 1},
+                  {"peak_flange_force_N", w.peak_flange_force},
+                  {"peak_aoa_rad", w.peak_angle_of_attack},
+                  {"peak_lv", w.peak_l_over_v},
+                  {"wear_work_J", w.wear_work},
+                  {"first_flange_contact_s",
+                   w.first_flange_contact ? json(*w.first_flange_contact) : json(nullptr)}});
+  }
+  j["wheelsets"] = ws;
+  return j.dump(2) + "\n";
+}
+
+bool write_figures(const RunDirectory& dir) {
+  struct Plot {
+    const char* file;
+    const char* ylabel;
+    const char* expr;  // gnuplot column expression with %d for the wheelset's first column
+  };
+  // Wheelset k's columns start at 3 + 12 (k - 1): lateral, aoa, flange L, flange R,
+  // L/V L, L/V R, wear number, ...
+  const Plot plots[] = {
+      {"lateral_excursion.png", "lateral excursion (mm)", "(1000*column(%d))"},
+      {"angle_of_attack.png", "angle of attack (mrad)", "(1000*column(%d+1))"},
+      {"flange_force.png", "flange force, larger wheel (kN)",
+       "(column(%d+2)>column(%d+3)?column(%d+2):column(%d+3))/1000"},
+      {"l_over_v.png", "L/V, larger wheel", "(column(%d+4)>column(%d+5)?column(%d+4):column(%d+5))"},
+      {"wear_number.png", "wear number (N = J/m)", "(column(%d+6))"},
+  };
+  std::string script = "set terminal pngcairo size 900,540\nset datafile separator ','\n"
+                       "set key outside right\nset grid\nset xlabel 'time (s)'\n";
+  for (const Plot& p : plots) {
+    script += fmt::format("set output '{}.part'\nset ylabel '{}'\nplot ", p.file, p.ylabel);
+    for (int k = 1; k <= kWheelsetCount; ++k) {
+      std::string e = p.expr;
+      const std::string col = std::to_string(3 + 12 * (k - 1));
+      for (std::size_t pos; (pos = e.find("%d")) != std::string::npos;) e.replace(pos, 2, col);
+      script += fmt::format("'timeseries.csv' every ::1 using 1:{} with lines lw 1.5 title 'wheelset {}'{}",
+                            e, k, k < kWheelsetCount ? ", " : "\n");
+    }
+    script += "unset output\n";
+  }
+  std::vector<std::string> files;
+  for (const Plot& p : plots) files.push_back(p.file);
+  return dir.draw(script, files);
+}
+
+}  // namespace truckopt

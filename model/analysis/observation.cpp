@@ -1,0 +1,52 @@
+#include "analysis/observation.hpp"
+
+namespace truckopt {
+namespace {
+
+WheelObservation wheel(const ContactTable& table, const WheelForces& f, const WheelContact& c,
+                       double inward) {
+  // inward = -1 for the left wheel (the centre lies toward -y), +1 for the right.
+  WheelObservation w;
+  w.normal_force = f.normal;
+  w.flange_force = inward * f.ny;
+  w.lateral_force = inward * f.lateral();
+  w.vertical_force = f.vertical();
+  w.l_over_v = w.vertical_force > 0.0 ? w.lateral_force / w.vertical_force : 0.0;
+  w.contact_angle = c.contact_angle;
+  w.on_flange = table.on_flange(c);
+  return w;
+}
+
+}  // namespace
+
+bool observe(const FreightCar& car, double t, const State& x, Workspace& ws, Observation& out) {
+  using namespace layout;
+  State dx;
+  if (!car.derivatives(t, x, dx, ws)) return false;
+  out.time = t;
+  out.distance = car.carbody_position(t) - car.run().carbody_start_position;
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    const int base = kWheelsetBase[i];
+    WheelsetObservation& w = out.wheelset[i];
+    const WheelsetContact& c = ws.contact[i];
+    w.position = ws.position[i];
+    w.lateral = x[base + kWsLateral];
+    w.angle_of_attack = x[base + kWsYaw];
+    w.lateral_accel = dx[base + kWsLateralRate];
+    w.wear_number = c.left.wear_number + c.right.wear_number;
+    w.rail_left = ws.rail_left[i];
+    w.rail_right = ws.rail_right[i];
+    w.left = wheel(car.contact_table(), c.left, ws.geometry[i].left, -1.0);
+    w.right = wheel(car.contact_table(), c.right, ws.geometry[i].right, +1.0);
+  }
+  for (int j = 0; j < kTruckCount; ++j) {
+    const int tb = kTruckBase[j];
+    out.truck[j] = {x[tb + kTrLateral], x[tb + kTrYaw], x[tb + kTrWarp],
+                    dx[tb + kTrLateralRate]};
+  }
+  out.carbody = {x[kCarbodyBase + kCbLateral], x[kCarbodyBase + kCbRoll],
+                 x[kCarbodyBase + kCbYaw], dx[kCarbodyBase + kCbLateralRate]};
+  return true;
+}
+
+}  // namespace truckopt

@@ -1,0 +1,72 @@
+// A curve-entry run: integrate the freight car from an initial state over a duration and
+// sample its observations on a uniform output grid, whichever integrator steps it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "freight_car.hpp"
+#include "integrators/integrators.hpp"
+#include "analysis/observation.hpp"
+
+namespace truckopt {
+
+enum class IntegratorKind {
+  bdf,         // CVODE's BDF, stiff, restarted at flange onsets (the default)
+  adaptive,    // Dormand-Prince 5(4), error controlled
+  rk4,         // classical RK4 at one fixed step throughout
+  rk4_thesis,  // RK4 switching to a smaller step while any wheel is on its flange, as the
+               // thesis's program does (MAIN PROGRAM, SUBROUTINE EQUATION)
+};
+const char* to_string(IntegratorKind k);
+// The error-controlled integrators (bdf, adaptive) cannot step across the jumps of
+// quasi-static rails (rail stiffness with zero damping), which the thesis ran with RK4.
+bool needs_fixed_step(IntegratorKind k, const VehicleParams& p);
+bool parse_integrator(const std::string& name, IntegratorKind& out);
+
+// The stiff integrator's error control. Absolute tolerances are per kind of state, in SI:
+// displacements and angles, and their rates.
+struct StiffOptions {
+  double relative_tolerance = 1e-4;
+  double displacement_tolerance = 1e-7;  // m or rad
+  double rate_tolerance = 1e-5;          // m/s or rad/s
+  double max_step = 0.05;                // s
+  int max_order = 2;                     // of the BDF formulas, 1-5
+  // Stop and restart at flange contact onsets and track section boundaries instead of
+  // letting error control find them.
+  bool events = true;
+  bool IsValid(std::string* why) const;
+};
+
+struct SimulationOptions {
+  double duration = 0.0;          // s
+  double output_interval = 1e-3;  // s, spacing of the observation samples
+  IntegratorKind integrator = IntegratorKind::bdf;
+  AdaptiveOptions adaptive;
+  StiffOptions stiff;
+  double rk4_step = 1e-3;                   // s, for rk4
+  double thesis_off_flange_step = 1e-3;     // DT1 of the listing, s
+  double thesis_on_flange_step = 2.5e-4;    // DT2 of the listing, s
+
+  bool IsValid(std::string* why) const;
+};
+
+enum class RunStatus { ok, wheel_lift, left_contact_table, not_finite, integrator_failure };
+const char* to_string(RunStatus s);
+
+struct SimulationResult {
+  RunStatus status = RunStatus::ok;
+  std::string message;                // human-readable reason when status != ok
+  std::vector<Observation> samples;   // at t = 0, dt, 2 dt, ... up to the end reached
+  double sim_time = 0.0;              // s reached
+  double wall_time = 0.0;             // s of computing
+  IntegratorStats stats;
+  long normal_force_nonconverged = 0; // model evaluations whose normal-force solve did not
+                                      // reach its tolerance
+  State final_state = State::Zero();
+};
+
+SimulationResult simulate(const FreightCar& car, const State& initial,
+                          const SimulationOptions& options);
+
+}  // namespace truckopt

@@ -1,0 +1,243 @@
+#include "analysis/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace truckopt {
+
+bool LinearisationOptions::IsValid(std::string* why) const {
+  if (conicity_amplitude > 0 && friction_velocity > 0 && friction_angular_velocity > 0) return true;
+  if (why) *why = "linearisation: amplitudes and reference velocities must be positive";
+  return false;
+}
+
+namespace {
+
+ContactTableData linear_table(const ContactTable& t, const LinearisationOptions& o) {
+  // Slopes at the centre by central differences on the interpolated table.
+  const double h = std::min(1e-5, 0.5 * std::min(t.y_max(), -t.y_min()));
+  ContactGeometry a, b, c;
+  t.evaluate(-h, a);
+  t.evaluate(0.0, c);
+  t.evaluate(+h, b);
+  auto slope = [&](double va, double vb) { return (vb - va) / (2 * h); };
+  double drl = slope(a.left.rolling_radius, b.left.rolling_radius);
+  double drr = slope(a.right.rolling_radius, b.right.rolling_radius);
+  if (o.profile == LinearisationOptions::Profile::equivalent_conicity) {
+    // A symmetric cone: r_L - r_R = 2 lambda_e y.
+    const double lambda = [&] {
+      // Delta r first harmonic, computed as in conicity.cpp.
+      constexpr int n = 720;
+      double sum = 0.0;
+      for (int k = 0; k < n; ++k) {
+        const double th = 2.0 * M_PI * k / n;
+        ContactGeometry g;
+        if (!t.evaluate(o.conicity_amplitude * std::sin(th), g))
+          throw std::invalid_argument("linearisation: conicity amplitude beyond the table");
+        sum += (g.left.rolling_radius - g.right.rolling_radius) * std::sin(th);
+      }
+      return (2.0 * sum / n) / (2.0 * o.conicity_amplitude);
+    }();
+    drl = lambda;
+    drr = -lambda;
+  }
+  const double ddl = slope(a.left.contact_angle, b.left.contact_angle);
+  const double ddr = slope(a.right.contact_angle, b.right.contact_angle);
+  const double dphi = slope(a.roll, b.roll);
+  ContactTableData d;
+  for (int i = -100; i <= 100; ++i) {
+    const double y = 5e-4 * i;  // +-50 mm: a linear model has no flange
+    d.y.push_back(y);
+    d.r_left.push_back(c.left.rolling_radius + drl * y);
+    d.r_right.push_back(c.right.rolling_radius + drr * y);
+    d.delta_left.push_back(c.left.contact_angle + ddl * y);
+    d.delta_right.push_back(c.right.contact_angle + ddr * y);
+    d.roll.push_back(c.roll + dphi * y);
+  }
+  d.source = "linearised " + t.data().source;
+  return d;
+}
+
+void viscous_equivalent(ConnectionElement& e, double velocity) {
+  if (!(e.breakout > 0.0)) return;
+  e.damping += std::min(4.0 * e.breakout / (M_PI * velocity), e.breakout / e.band);
+  e.breakout = 0.0;
+}
+
+}  // namespace
+
+FreightCar linearised_car(const VehicleParams& params, const ContactTable& table, double speed,
+                          const LinearisationOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument(why);
+  VehicleParams p = params;
+  viscous_equivalent(p.secondary_lateral, o.friction_velocity);
+  viscous_equivalent(p.secondary_vertical, o.friction_velocity);
+  viscous_equivalent(p.warp, o.friction_angular_velocity);
+  viscous_equivalent(p.centreplate, o.friction_angular_velocity);
+  TrackLayout tangent;
+  tangent.tangent_length = 1e9;
+  RunConditions run;
+  run.speed = speed;
+  ModelOptions mo;
+  mo.creep_saturation = false;
+  auto linear = std::make_shared<const ContactTable>(linear_table(table, o), table.flange_angle());
+  return FreightCar(p, Track(tangent), linear, run, mo);
+}
+
+StateMatrix state_matrix(const FreightCar& car) {
+  Workspace ws;
+  const State x0 = car.centred_equilibrium(ws);
+  Eigen::Matrix<double, kStateCount, kStateCount> J;
+  State fp, fm;
+  for (int k = 0; k < kStateCount; ++k) {
+    const double h = 1e-7;
+    State xp = x0, xm = x0;
+    xp[k] += h;
+    xm[k] -= h;
+    if (!car.derivatives(0.0, xp, fp, ws) || !car.derivatives(0.0, xm, fm, ws))
+      throw std::runtime_error(std::string("state matrix: model not defined near the equilibrium (") +
+                               to_string(ws.status) + ")");
+    J.col(k) = (fp - fm) / (2 * h);
+  }
+  StateMatrix m;
+  for (int k = 0; k < kStateCount; ++k)
+    if (J.row(k).cwiseAbs().maxCoeff() > 0.0 || J.col(k).cwiseAbs().maxCoeff() > 0.0)
+      m.states.push_back(k);
+  const int n = static_cast<int>(m.states.size());
+  m.A.resize(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) m.A(i, j) = J(m.states[i], m.states[j]);
+  return m;
+}
+
+namespace {
+
+// Each displacement state's body, motion and the inertia that weighs it (the mode's
+// kinetic energy share is inertia * |component|^2).
+struct Dof {
+  std::string name;
+  double inertia;
+};
+
+std::vector<Dof> dof_table(const VehicleParams& p) {
+  using namespace layout;
+  std::vector<Dof> t(kStateCount, Dof{"", 0.0});
+  const char* ws_names[] = {"lead truck's lead wheelset", "lead truck's trailing wheelset",
+                            "trailing truck's lead wheelset", "trailing truck's trailing wheelset"};
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    t[kWheelsetBase[i] + kWsLateral] = {std::string(ws_names[i]) + " lateral", p.wheelset_mass};
+    t[kWheelsetBase[i] + kWsYaw] = {std::string(ws_names[i]) + " yaw", p.wheelset_yaw_inertia};
+  }
+  const double d = p.half_sideframe_spacing;
+  const double J = 2 * p.sideframe_mass * d * d + p.bolster_yaw_inertia;
+  const char* tr_names[] = {"lead truck", "trailing truck"};
+  for (int j = 0; j < kTruckCount; ++j) {
+    t[kTruckBase[j] + kTrLateral] = {std::string(tr_names[j]) + " lateral", 2 * p.sideframe_mass};
+    t[kTruckBase[j] + kTrYaw] = {std::string(tr_names[j]) + " yaw", 2 * p.sideframe_yaw_inertia + J};
+    t[kTruckBase[j] + kTrWarp] = {std::string(tr_names[j]) + " warp", J};
+  }
+  t[kCarbodyBase + kCbLateral] = {"carbody lateral", p.carbody_mass + 2 * p.bolster_mass};
+  t[kCarbodyBase + kCbRoll] = {"carbody roll", p.carbody_roll_inertia + 2 * p.bolster_roll_inertia};
+  t[kCarbodyBase + kCbYaw] = {"carbody yaw", p.carbody_yaw_inertia +
+                                                 2 * p.bolster_mass * p.half_truck_spacing * p.half_truck_spacing};
+  return t;
+}
+
+}  // namespace
+
+std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
+  Eigen::EigenSolver<Eigen::MatrixXd> es(m.A);
+  const std::vector<Dof> dofs = dof_table(car.params());
+  std::vector<Mode> out;
+  for (int k = 0; k < es.eigenvalues().size(); ++k) {
+    const std::complex<double> l = es.eigenvalues()[k];
+    if (l.imag() < 0.0) continue;  // one of each pair
+    if (std::abs(l) < 1e-9) continue;
+    Mode mode;
+    mode.eigenvalue = l;
+    mode.frequency = l.imag() / (2 * M_PI);
+    mode.damping_ratio = -l.real() / std::abs(l);
+    // Energy shares of the displacement components.
+    std::vector<std::pair<double, std::string>> share;
+    double total = 0.0;
+    for (std::size_t i = 0; i < m.states.size(); ++i) {
+      const Dof& d = dofs[m.states[i]];
+      if (d.inertia <= 0.0) continue;
+      const double e = d.inertia * std::norm(es.eigenvectors()(static_cast<int>(i), k));
+      share.push_back({e, d.name});
+      total += e;
+    }
+    std::sort(share.begin(), share.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < std::min<std::size_t>(3, share.size()); ++i) {
+      if (total <= 0.0 || share[i].first < 0.05 * total) break;
+      if (i) mode.description += ", ";
+      mode.description += share[i].second + " " + std::to_string(int(std::round(100 * share[i].first / total))) + " %";
+    }
+    if (mode.description.empty()) mode.description = "rails";
+    out.push_back(mode);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Mode& a, const Mode& b) { return a.eigenvalue.real() > b.eigenvalue.real(); });
+  return out;
+}
+
+LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
+                                          const LinearisationOptions& o,
+                                          const std::vector<double>& speeds, double tolerance) {
+  if (speeds.size() < 2) throw std::invalid_argument("linear critical speed: need two speeds");
+  LinearCriticalSpeed r;
+  auto least_stable = [&](double v, std::vector<Mode>* all) {
+    const FreightCar car = linearised_car(params, table, v, o);
+    std::vector<Mode> ms = modes(car, state_matrix(car));
+    const Mode top = ms.front();
+    if (all) *all = std::move(ms);
+    return top;
+  };
+  double lo = 0, hi = 0;
+  Mode m_lo, m_hi;
+  bool bracket = false;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    LinearCriticalSpeed::Sample s{speeds[i], {}};
+    const Mode top = least_stable(speeds[i], &s.modes);
+    r.scan.push_back(std::move(s));
+    if (top.eigenvalue.real() > 0.0) {
+      if (i == 0) {
+        r.status = LinearCriticalSpeed::Status::unstable_at_lowest_speed;
+        r.speed = speeds[0];
+        r.mode = top;
+        return r;
+      }
+      lo = speeds[i - 1];
+      hi = speeds[i];
+      m_hi = top;
+      bracket = true;
+      break;
+    }
+    m_lo = top;
+  }
+  if (!bracket) {
+    r.status = LinearCriticalSpeed::Status::stable_in_range;
+    r.speed = speeds.back();
+    r.mode = m_lo;
+    return r;
+  }
+  while (hi - lo > tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    const Mode top = least_stable(mid, nullptr);
+    if (top.eigenvalue.real() > 0.0) {
+      hi = mid;
+      m_hi = top;
+    } else {
+      lo = mid;
+    }
+  }
+  r.status = LinearCriticalSpeed::Status::found;
+  r.speed = 0.5 * (lo + hi);
+  r.mode = m_hi;
+  return r;
+}
+
+}  // namespace truckopt

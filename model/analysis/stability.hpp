@@ -1,0 +1,74 @@
+// Linear stability on tangent track (thesis section 2.7): the model with creep saturation,
+// Coulomb friction and profile nonlinearity removed, linearised about the centred
+// equilibrium into dx/dt = A x; its eigenvalues across speed give the linear critical
+// speed, where the first mode's real part crosses zero.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "contact/contact_table.hpp"
+#include "freight_car.hpp"
+
+namespace truckopt {
+
+struct LinearisationOptions {
+  // The contact table becomes linear: its slopes at the centre, or a cone of the table's
+  // equivalent conicity at `conicity_amplitude` (contact-angle and roll slopes kept).
+  enum class Profile { table_slopes, equivalent_conicity } profile = Profile::table_slopes;
+  double conicity_amplitude = 3e-3;  // m
+  // Coulomb elements become viscous by harmonic balance at a reference amplitude of their
+  // relative velocity, c = 4 F0 / (pi v): the friction's first harmonic when it slides
+  // throughout a cycle. Translational 0.05 m/s and rotational 0.01 rad/s are the velocity
+  // amplitudes of 5 mm and 1 mrad at 1.6 Hz, a freight truck's hunting. The result is
+  // capped at the band's own slope F0/band (the element while it sticks).
+  double friction_velocity = 0.05;           // m/s
+  double friction_angular_velocity = 0.01;   // rad/s
+  bool IsValid(std::string* why) const;
+};
+
+// The linearised car of `params` on `table` at `speed` on tangent track.
+FreightCar linearised_car(const VehicleParams& params, const ContactTable& table, double speed,
+                          const LinearisationOptions& options);
+
+// A = df/dx at the car's centred equilibrium by central differences, over the states that
+// move (rigid or quasi-static rails' states, which never change, are left out).
+struct StateMatrix {
+  Eigen::MatrixXd A;
+  std::vector<int> states;  // state index of each row
+};
+StateMatrix state_matrix(const FreightCar& car);
+
+struct Mode {
+  std::complex<double> eigenvalue;
+  double frequency = 0.0;      // Hz
+  double damping_ratio = 0.0;  // -Re / |lambda|
+  std::string description;     // the bodies and motions that dominate it
+};
+
+// Eigenvalues with their modes, oscillatory and real, sorted by real part (least stable
+// first). Each complex pair appears once (positive imaginary part).
+std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m);
+
+struct LinearCriticalSpeed {
+  enum class Status { found, stable_in_range, unstable_at_lowest_speed } status;
+  double speed = 0.0;  // m/s, when found
+  Mode mode;           // the mode that crosses (or the least stable at the range's end)
+  struct Sample {
+    double speed;
+    std::vector<Mode> modes;
+  };
+  std::vector<Sample> scan;  // the speeds scanned, for root loci
+};
+
+// Scans `speeds` (ascending) for the first sign change of the least stable mode's real
+// part, then bisects to `tolerance` (m/s).
+LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
+                                          const LinearisationOptions& options,
+                                          const std::vector<double>& speeds,
+                                          double tolerance = 0.05);
+
+}  // namespace truckopt

@@ -1,0 +1,114 @@
+// truckopt contact and profile-based contact tables (design/cli/contact_command.cpp,
+// design/input/profile_table.cpp) on the shared measured and benchmark profiles.
+#include "cli/contact_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "contact/conicity.hpp"
+#include "input/profile_table.hpp"
+#include "support/cases.hpp"
+
+namespace truckopt {
+namespace {
+
+const std::string kProfiles = "../shared/data/profiles/";
+
+bool have_profiles() { return std::filesystem::exists(kProfiles + "MBench_S1002_v3.prw"); }
+
+#define REQUIRE_PROFILES() \
+  if (!have_profiles()) GTEST_SKIP() << "no profiles at " << kProfiles << " (../shared absent)"
+
+TEST(ProfileTable, ManchesterS1002OnUic60ReachesFlangeContactOnBothSides) {
+  REQUIRE_PROFILES();
+  ProfilePair pair;
+  pair.wheel_file = kProfiles + "MBench_S1002_v3.prw";
+  pair.rail_file = kProfiles + "MBench_UIC60_v3.prr";  // already canted 1:40
+  pair.placement = WheelsetPlacement::manchester_benchmark();
+  pair.placement.rail_cant = 0.0;
+  const ProfileTable pt = build_profile_table(pair);
+  const ContactTable t(pt.table.data);
+  // The wheel's nominal radius at the centred position (the contact lies near the tape
+  // circle), flange contact reached on both sides within the +-25 mm asked for.
+  EXPECT_NEAR(t.nominal_rolling_radius(), 0.46, 1e-3);
+  EXPECT_GT(t.flange_onset_left(), 0.003);
+  EXPECT_LT(t.flange_onset_left(), 0.009);
+  EXPECT_NEAR(t.flange_onset_left(), -t.flange_onset_right(), 1e-12);
+  double max_angle = 0;
+  for (double d : pt.table.data.delta_left) max_angle = std::max(max_angle, d);
+  EXPECT_GT(max_angle, 60 * M_PI / 180);  // the S1002 flank is about 70 deg
+  // Where the contact point moves smoothly, the rolling radius follows the wheel's slope:
+  // dr = R'(y_w) dy_w between rows (the table is continuous wherever the contact is).
+  const auto& p = pt.table.points;
+  int smooth_rows = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double dyw = p[i].y_w_left - p[i - 1].y_w_left;
+    if (std::abs(dyw) > 10 * pair.options.step) continue;  // a jump
+    const double mid = 0.5 * (p[i].y_w_left + p[i - 1].y_w_left);
+    EXPECT_NEAR(p[i].left.rolling_radius - p[i - 1].left.rolling_radius, pt.wheel.slope(mid) * dyw,
+                1e-6 + 0.05 * std::abs(pt.wheel.slope(mid) * dyw)) << i;
+    ++smooth_rows;
+  }
+  EXPECT_GT(smooth_rows, 200);
+  // Equivalent conicity defined at the EN 15302 amplitudes.
+  for (double a : {1e-3, 2e-3, 3e-3, 4e-3, 5e-3}) EXPECT_TRUE(equivalent_conicity(t, a).has_value());
+}
+
+TEST(ProfileTable, WornNorthAmericanPairRunsInACase) {
+  REQUIRE_PROFILES();
+  const CurveEntryCase c = testing::catalog_case("worn");
+  const ContactTable t(c.contact_table);
+  EXPECT_GT(t.y_max(), 0.01);  // a conformal worn pair: a wide table
+  EXPECT_GT(*equivalent_conicity(t, 3e-3), 0.0);
+  const FreightCar car = c.make_car();
+  Workspace ws;
+  State dx;
+  EXPECT_TRUE(car.derivatives(0.0, car.centred_equilibrium(ws), dx, ws));
+}
+
+TEST(ContactCommand, WritesTableSummaryAndConicity) {
+  REQUIRE_PROFILES();
+  const auto out = std::filesystem::temp_directory_path() / "truckopt_contact_test";
+  std::filesystem::remove_all(out);
+  ContactArgs a;
+  a.wheel = kProfiles + "MBench_S1002_v3.prw";
+  a.rail = kProfiles + "uic60_true.prr";
+  a.preset = "manchester";
+  a.out = out.string();
+  a.no_figures = true;
+  ASSERT_EQ(run_contact(a), 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* k : {"1_mm", "3_mm", "5_mm"}) EXPECT_TRUE(s["equivalent_conicity"].contains(k)) << k;
+  EXPECT_TRUE(s["flange_onset_left_m"].is_number());
+  EXPECT_TRUE(std::filesystem::exists(out / "contact_table.csv"));
+  // The table file reads back as a case's contact table.
+  ContactSpec spec;
+  spec.type = "table";
+  spec.file = (out / "contact_table.csv").string();
+  EXPECT_EQ(build_contact_table(spec).y.size(), static_cast<std::size_t>(s["rows"]));
+}
+
+TEST(ContactCommand, BrokenProfileExitsWithCodeTwo) {
+  const auto dir = std::filesystem::temp_directory_path() / "truckopt_contact_test_bad";
+  std::filesystem::create_directories(dir);
+  const std::string bad = (dir / "bad.csv").string();
+  {
+    std::ofstream f(bad);
+    f << "y_mm,z_mm\n0,0\n1,0.1\nnot a number,3\n4,5\n";
+  }
+  ContactArgs a;
+  a.wheel = bad;
+  a.rail = bad;
+  a.out = (dir / "out").string();
+  a.no_figures = true;
+  EXPECT_EQ(run_contact(a), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace truckopt

@@ -1,0 +1,49 @@
+// truckopt stability (design/cli/stability_command.cpp).
+#include "cli/stability_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace truckopt {
+namespace {
+
+TEST(StabilityCommand, LinearRunWritesCriticalSpeedAndEigenvalues) {
+  const auto out = std::filesystem::temp_directory_path() / "truckopt_stability_test";
+  std::filesystem::remove_all(out);
+  StabilityArgs a;
+  a.out = out.string();
+  a.speeds = "10:50:5";
+  a.no_figures = true;
+  ASSERT_EQ(run_stability(a), 0);
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_TRUE(s["linear_critical_speed_mps"].is_number());
+  EXPECT_GT(s["linear_critical_speed_mps"].get<double>(), 10.0);
+  EXPECT_LT(s["linear_critical_speed_mps"].get<double>(), 50.0);
+  EXPECT_GT(s["critical_mode"]["frequency_Hz"].get<double>(), 0.0);
+  // eigen.csv: a header and the modes of the 5 speeds scanned.
+  std::ifstream e(out / "eigen.csv");
+  std::string line;
+  int rows = 0;
+  std::getline(e, line);
+  EXPECT_EQ(line.rfind("speed_mps,mode,real_per_s,imag_per_s,frequency_Hz,damping_ratio", 0), 0u);
+  while (std::getline(e, line)) ++rows;
+  EXPECT_GE(rows, 5 * 10);
+}
+
+TEST(StabilityCommand, BadSpeedRangeExitsWithCodeTwo) {
+  StabilityArgs a;
+  a.speeds = "50:10:5";
+  a.out = (std::filesystem::temp_directory_path() / "truckopt_stability_bad").string();
+  EXPECT_EQ(run_stability(a), 2);
+  a.speeds = "10:50:5";
+  a.method = "guess";
+  EXPECT_EQ(run_stability(a), 2);
+}
+
+}  // namespace
+}  // namespace truckopt

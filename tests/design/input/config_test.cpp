@@ -1,0 +1,177 @@
+// Reading a case (design/input/config.cpp): the catalog cases, derived speed and curve values,
+// and clear errors for bad input, from the library and from the command line.
+#include "input/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "input/catalog.hpp"
+#include "support/cases.hpp"
+
+namespace truckopt {
+namespace {
+
+TEST(CatalogCases, AllReadAndDescribeAValidCar) {
+  for (const CatalogEntry& e : catalog()) {
+    const CurveEntryCase c = testing::catalog_case(e.name);
+    std::string why;
+    EXPECT_TRUE(c.vehicle.IsValid(&why)) << e.name << ": " << why;
+    EXPECT_GT(c.contact_table.y.size(), 100u) << e.name;
+  }
+}
+
+TEST(CatalogCases, BaselineHasTheThesisCurveAndBalancingSpeed) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  // 2.5 degree curve, chord definition: R = 50 ft / sin(1.25 deg) = 2291.8 ft = 698.55 m.
+  EXPECT_NEAR(c.curve.radius, 50 * 0.3048 / std::sin(1.25 * M_PI / 180), 1e-9);
+  EXPECT_NEAR(c.run.speed, 15.24, 1e-12);  // 50 ft/s
+  // Balance: phi_SE = V^2 / (g R).
+  EXPECT_NEAR(c.curve.superelevation, 15.24 * 15.24 / (9.80665 * c.curve.radius), 1e-12);
+  EXPECT_NEAR(c.curve.cant_deficiency, 0.0, 1e-15);
+  EXPECT_NEAR(c.curve.balancing_speed, 15.24, 1e-9);
+  // Table 1 in SI: m_W = 76.6 slug = 1117.9 kg.
+  EXPECT_NEAR(c.vehicle.wheelset_mass, 76.6 * 14.5939029, 1e-4);  // 1 slug = 14.5939029 kg
+}
+
+TEST(CaseSpeed, BalanceSpeedFollowsFromTheSuperelevation) {
+  YAML::Node root = parse_yaml(catalog_yaml("baseline"), "b");
+  root["run"].remove("cant_deficiency");
+  root["run"]["speed"] = "balance";
+  root["track"]["superelevation"] = "2 deg";
+  const CurveEntryCase c = read_case(root, "b");
+  EXPECT_NEAR(c.run.speed, std::sqrt(9.80665 * (2 * M_PI / 180) * c.curve.radius), 1e-9);
+}
+
+TEST(CaseSpeed, CantDeficiencyLowersTheSuperelevation) {
+  const CurveEntryCase c =
+      testing::catalog_case("baseline", {"run.cant_deficiency=1 deg"});
+  EXPECT_NEAR(c.curve.cant_deficiency, M_PI / 180, 1e-12);
+  EXPECT_NEAR(c.curve.superelevation,
+              15.24 * 15.24 / (9.80665 * c.curve.radius) - M_PI / 180, 1e-12);
+}
+
+TEST(CaseResolved, ResolvedYamlReadsBackToTheSameCase) {
+  const CurveEntryCase a = testing::catalog_case("coulomb");
+  const CurveEntryCase b = read_case(parse_yaml(resolved_yaml(a), "resolved"), "resolved");
+  // Written with 10 significant digits.
+  EXPECT_NEAR(a.vehicle.secondary_lateral.breakout, b.vehicle.secondary_lateral.breakout, 1e-9 * a.vehicle.secondary_lateral.breakout);
+  EXPECT_NEAR(a.vehicle.warp.band, b.vehicle.warp.band, 1e-9 * a.vehicle.warp.band);
+  EXPECT_NEAR(a.run.speed, b.run.speed, 1e-8);
+  EXPECT_NEAR(a.track.superelevation, b.track.superelevation, 1e-10);
+  EXPECT_EQ(a.contact_table.y.size(), b.contact_table.y.size());
+}
+
+// The message of the ConfigError that reading `yaml` raises.
+std::string error_of(const std::string& yaml) {
+  try {
+    read_case(parse_yaml(yaml, "case.yaml"), "case.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string baseline_with(const std::string& from, const std::string& to) {
+  std::string y = catalog_yaml("baseline");
+  const auto at = y.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return y.replace(at, from.size(), to);
+}
+
+int line_of(const std::string& text, const std::string& what) {
+  const auto at = text.find(what);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+TEST(CaseErrors, UnknownKeyNamesFileLineAndKey) {
+  const std::string y = baseline_with("    spin_inertia:", "    colour: red\n    spin_inertia:");
+  const std::string m = error_of(y);
+  EXPECT_NE(m.find("case.yaml:" + std::to_string(line_of(y, "colour"))), std::string::npos) << m;
+  EXPECT_NE(m.find("vehicle.wheelset.colour': unknown key"), std::string::npos) << m;
+}
+
+TEST(CaseErrors, UnitOfTheWrongKindIsRejected) {
+  const std::string y = baseline_with("mass: \"76.6 slug\"", "mass: \"76.6 ft\"");
+  const std::string m = error_of(y);
+  EXPECT_NE(m.find("case.yaml:" + std::to_string(line_of(y, "76.6 ft"))), std::string::npos) << m;
+  EXPECT_NE(m.find("vehicle.wheelset.mass"), std::string::npos) << m;
+  EXPECT_NE(m.find("mass"), std::string::npos) << m;
+}
+
+TEST(CaseErrors, NegativeMassIsRejected) {
+  const std::string m = error_of(baseline_with("mass: \"1102.0 slug\"", "mass: \"-1102.0 slug\""));
+  EXPECT_NE(m.find("vehicle.carbody.mass"), std::string::npos) << m;
+  EXPECT_NE(m.find("positive"), std::string::npos) << m;
+}
+
+TEST(CaseErrors, MissingKeyIsNamed) {
+  const std::string m = error_of(baseline_with("    half_wheelbase: \"2.8 ft\"", ""));
+  EXPECT_NE(m.find("vehicle.truck.half_wheelbase': missing"), std::string::npos) << m;
+}
+
+TEST(CaseErrors, MalformedYamlGivesTheLine) {
+  try {
+    parse_yaml("vehicle:\n  wheelset: [1, 2\n", "bad.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseErrors, OverrideOfAnUnknownKeyIsRejected) {
+  YAML::Node root = parse_yaml(catalog_yaml("baseline"), "b");
+  EXPECT_THROW(apply_override(root, "vehicle.wheelset.weight=3", "b"), ConfigError);
+  EXPECT_THROW(apply_override(root, "vehicle.wheelset", "b"), ConfigError);
+  EXPECT_NO_THROW(apply_override(root, "vehicle.wheelset.mass=80 slug", "b"));
+  EXPECT_NEAR(read_case(root, "b").vehicle.wheelset_mass, 80 * 4.4482216152605 / 0.3048, 1e-9);
+}
+
+#ifdef TRUCKOPT_EXE
+// The command line: bad input ends with exit code 2 and one line naming file, line, key.
+struct CliResult {
+  int exit_code;
+  std::string err;
+};
+
+CliResult run_cli(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / "truckopt_cli_test";
+  std::filesystem::create_directories(dir);
+  const std::string err_file = (dir / "stderr.txt").string();
+  const std::string cmd = std::string(TRUCKOPT_EXE) + " " + args + " > /dev/null 2> " + err_file;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
+}
+
+TEST(SimulateCommand, BadCaseFileExitsWithCodeTwoAndOneLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "truckopt_cli_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "bad.yaml").string();
+  {
+    std::ofstream out(path);
+    out << baseline_with("half_truck_spacing: \"18.6 ft\"", "half_truck_spacing: \"18.6 kg\"");
+  }
+  const CliResult r = run_cli("simulate " + path + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(path + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vehicle.carbody.half_truck_spacing"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
+TEST(SimulateCommand, BadOverrideExitsWithCodeTwo) {
+  const CliResult r = run_cli("simulate --set run.speed=fast --out /tmp/truckopt_cli_test/o2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("run.speed"), std::string::npos) << r.err;
+}
+#endif
+
+}  // namespace
+}  // namespace truckopt

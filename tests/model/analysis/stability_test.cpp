@@ -1,0 +1,189 @@
+// Linear stability (model/analysis/stability.cpp) against closed forms, and against the nonlinear
+// model (model/analysis/hunting.cpp).
+#include "analysis/stability.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "analysis/hunting.hpp"
+#include "support/cases.hpp"
+
+namespace truckopt {
+namespace {
+
+// Pure cone: r = r0 +- lambda y, constant contact angles, no roll: no gravitational
+// stiffness, only the kinematics of the cone.
+ContactTable cone(double r0, double lambda) {
+  ContactTableData d;
+  for (int i = -200; i <= 200; ++i) {
+    const double y = 2.5e-4 * i;
+    d.y.push_back(y);
+    d.r_left.push_back(r0 + lambda * y);
+    d.r_right.push_back(r0 - lambda * y);
+    d.delta_left.push_back(0.05);
+    d.delta_right.push_back(0.05);
+    d.roll.push_back(0.0);
+  }
+  return ContactTable(d);
+}
+
+VehicleParams without_suspension(VehicleParams p) {
+  for (ConnectionElement* e : {&p.primary_longitudinal, &p.primary_lateral, &p.secondary_lateral,
+                               &p.secondary_vertical, &p.warp, &p.centreplate})
+    *e = ConnectionElement{};
+  p.interaxle_shear_stiffness = p.interaxle_bending_stiffness = 0.0;
+  p.rail_lateral_stiffness = p.rail_lateral_damping = 0.0;
+  return p;
+}
+
+// Frequencies (Hz) of the oscillatory modes whose description starts with `body`.
+std::vector<double> frequencies_of(const std::vector<Mode>& ms, const std::string& body) {
+  std::vector<double> f;
+  for (const Mode& m : ms)
+    if (m.frequency > 1e-3 && m.description.find(body) != std::string::npos) f.push_back(m.frequency);
+  return f;
+}
+
+TEST(LinearStability, FreeConicalWheelsetHasKlingelsWavelength) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  const VehicleParams p = without_suspension(c.vehicle);
+  const double r0 = 0.4572, lambda = 0.05, a = p.half_contact_spacing, V = 3.0;
+  const FreightCar car = linearised_car(p, cone(r0, lambda), V, LinearisationOptions{});
+  const std::vector<Mode> ms = modes(car, state_matrix(car));
+  // Klingel: L = 2 pi sqrt(r0 a / lambda) = 16.45 m, f = V / L.
+  const double expected = V / (2 * M_PI * std::sqrt(r0 * a / lambda));
+  const std::vector<double> f = frequencies_of(ms, "wheelset");
+  ASSERT_EQ(f.size(), 4u);  // one kinematic mode per free wheelset
+  for (double fk : f) EXPECT_NEAR(fk, expected, 0.02 * expected);
+}
+
+TEST(LinearStability, RigidTwoAxleTruckHasTheRigidTruckWavelength) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  VehicleParams p = without_suspension(c.vehicle);
+  // Wheelsets locked to a truck frame that cannot warp, the frame free of the carbody.
+  p.primary_lateral.stiffness = 4e9;
+  p.primary_longitudinal.stiffness = 4e9;
+  p.warp.stiffness = 1e11;
+  const double r0 = 0.4572, lambda = 0.05, a = p.half_contact_spacing, b = p.half_wheelbase, V = 3.0;
+  const FreightCar car = linearised_car(p, cone(r0, lambda), V, LinearisationOptions{});
+  const std::vector<Mode> ms = modes(car, state_matrix(car));
+  // Rigid truck, kinematics without inertia: the lateral creep forces vanish (y' = V psi)
+  // and the yaw creep moments balance, -(f11 b^2 + f33 a^2) psi'/V = f33 a lambda y / r0,
+  // so L = 2 pi sqrt((r0 a / lambda)(1 + (f11/f33)(b/a)^2)) (Wickens), 23.9 m here.
+  const double ratio = p.creep.lateral / p.creep.longitudinal;
+  const double expected =
+      V / (2 * M_PI * std::sqrt(r0 * a / lambda * (1 + ratio * b * b / (a * a))));
+  std::vector<double> f;
+  for (const Mode& m : ms)
+    if (m.frequency > 1e-3 && m.frequency < 1.0) f.push_back(m.frequency);
+  ASSERT_EQ(f.size(), 2u) << "one kinematic mode per truck";
+  for (double fk : f) EXPECT_NEAR(fk, expected, 0.02 * expected);
+}
+
+TEST(LinearStability, CarbodyLateralAndRollOnTheSecondaryMatchAHandCalculation) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  VehicleParams p = c.vehicle;
+  // Trucks and wheelsets a million times heavier: the carbody sways on fixed trucks.
+  for (double* m : {&p.wheelset_mass, &p.wheelset_yaw_inertia, &p.wheelset_spin_inertia,
+                    &p.sideframe_mass, &p.sideframe_yaw_inertia, &p.bolster_yaw_inertia})
+    *m *= 1e6;
+  p.secondary_lateral.damping = p.secondary_vertical.damping = 0.0;
+  p.warp.damping = p.centreplate.damping = 0.0;
+  p.friction_coefficient = 0.0;
+  p.rail_lateral_stiffness = p.rail_lateral_damping = 0.0;
+  const FreightCar car = linearised_car(p, ContactTable(c.contact_table), 15.0, LinearisationOptions{});
+  const std::vector<Mode> ms = modes(car, state_matrix(car));
+  // Hand calculation on (y_C, phi_C): four lateral springs k_SY at the bolster (h_T below
+  // the hinge), four vertical springs k_SZ at +-d, and the carbody's weight overturning on
+  // them, m_C g h_C.
+  const double mC = p.carbody_mass, mB = p.bolster_mass, hT = p.hinge_height, hC = p.carbody_cg_height;
+  const double ky = p.secondary_lateral.stiffness, kz = p.secondary_vertical.stiffness, d = p.half_sideframe_spacing;
+  Eigen::Matrix2d M, K;
+  M << mC + 2 * mB, mC * (hT - hC) + 2 * mB * hT, mC * (hT - hC) + 2 * mB * hT,
+      p.carbody_roll_inertia + 2 * p.bolster_roll_inertia + mC * (hT - hC) * (hT - hC) + 2 * mB * hT * hT;
+  K << 4 * ky, 4 * ky * hT, 4 * ky * hT, 4 * ky * hT * hT + 4 * d * d * kz - mC * 9.80665 * hC;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> es(K, M);
+  const double f1 = std::sqrt(es.eigenvalues()[0]) / (2 * M_PI), f2 = std::sqrt(es.eigenvalues()[1]) / (2 * M_PI);
+  std::vector<double> f = frequencies_of(ms, "carbody lateral");
+  const std::vector<double> fr = frequencies_of(ms, "carbody roll");
+  f.insert(f.end(), fr.begin(), fr.end());
+  auto near = [&](double target) {
+    for (double x : f)
+      if (std::abs(x - target) < 0.01 * target) return true;
+    return false;
+  };
+  EXPECT_TRUE(near(f1)) << "lower sway " << f1 << " Hz";
+  EXPECT_TRUE(near(f2)) << "upper sway " << f2 << " Hz";
+}
+
+Eigen::MatrixXd jacobian(const FreightCar& car, const std::vector<int>& states) {
+  Workspace ws;
+  const State x0 = car.centred_equilibrium(ws);
+  const int n = static_cast<int>(states.size());
+  Eigen::MatrixXd J(n, n);
+  State fp, fm;
+  for (int j = 0; j < n; ++j) {
+    const double h = 1e-7;
+    State xp = x0, xm = x0;
+    xp[states[j]] += h;
+    xm[states[j]] -= h;
+    car.derivatives(0.0, xp, fp, ws);
+    car.derivatives(0.0, xm, fm, ws);
+    for (int i = 0; i < n; ++i) J(i, j) = (fp[states[i]] - fm[states[i]]) / (2 * h);
+  }
+  return J;
+}
+
+TEST(LinearStability, LinearisationMatchesTheJacobianOfTheNonlinearModel) {
+  CurveEntryCase c = testing::catalog_case("baseline");
+  // Saturation bends the creep law even at the centred state (the treads' spin creepage
+  // already loads the contacts), by 1 - 0.98: with a very large friction coefficient the
+  // nonlinear model's slopes are the linear ones.
+  c.vehicle.friction_coefficient = 1e6;
+  const ContactTable table(c.contact_table);
+  TrackLayout tangent;
+  tangent.tangent_length = 1e9;
+  RunConditions run;
+  run.speed = 20.0;
+  const FreightCar nonlinear(c.vehicle, Track(tangent), std::make_shared<const ContactTable>(table), run);
+  const FreightCar linear = linearised_car(c.vehicle, table, 20.0, LinearisationOptions{});
+  const StateMatrix lin = state_matrix(linear);
+  const Eigen::MatrixXd fd = jacobian(nonlinear, lin.states);
+  EXPECT_LT((lin.A - fd).norm(), 1e-4 * fd.norm());
+  // With the real friction coefficient they differ by the saturation only. The lead
+  // wheelset's lateral creep damping, d y''/d y' = -2 f11 / (V m_W) scaled by the
+  // saturation's slope at the tread's spin-creep load (x = f12 xi_SP / (mu N) = 0.05):
+  // between 0.1 and 5 % smaller.
+  c.vehicle.friction_coefficient = 0.5;
+  const FreightCar nonlinear_mu(c.vehicle, Track(tangent), std::make_shared<const ContactTable>(table), run);
+  const Eigen::MatrixXd fd_mu = jacobian(nonlinear_mu, lin.states);
+  const int k = static_cast<int>(std::find(lin.states.begin(), lin.states.end(), layout::kWsLateralRate) - lin.states.begin());
+  const double ratio = fd_mu(k, k) / lin.A(k, k);
+  EXPECT_GT(ratio, 0.95);
+  EXPECT_LT(ratio, 0.999);
+}
+
+TEST(LinearStability, LinearAndNonlinearCriticalSpeedsAgreeOnAConicalProfile) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  const ContactTable table = cone(0.4572, 0.05);
+  std::vector<double> speeds;
+  for (int i = 0; i <= 10; ++i) speeds.push_back(10.0 + 6.0 * i);
+  const LinearCriticalSpeed l = linear_critical_speed(c.vehicle, table, LinearisationOptions{}, speeds);
+  ASSERT_EQ(l.status, LinearCriticalSpeed::Status::found);
+  HuntingOptions o;
+  o.disturbance = 0.002;
+  o.limit_cycle_amplitude = 1e-4;
+  o.duration = 8.0;
+  o.tolerance = 0.25;
+  // Just below the linear critical speed a small disturbance dies out; just above it grows.
+  const auto shared = std::make_shared<const ContactTable>(table);
+  EXPECT_FALSE(hunting_run(c.vehicle, shared, 0.95 * l.speed, o).limit_cycle);
+  EXPECT_TRUE(hunting_run(c.vehicle, shared, 1.05 * l.speed, o).limit_cycle);
+}
+
+}  // namespace
+}  // namespace truckopt
