@@ -2,14 +2,22 @@
 
 namespace truckopt {
 
-std::vector<double> CachedProblem::fitness(const std::vector<double>& x) const {
-  if (std::optional<std::vector<double>> f = store_->find(x)) {
+Evaluation CachedProblem::evaluation(const std::vector<double>& x) const {
+  if (std::optional<Evaluation> known = store_->find(x)) {
     ++reused_;
-    return *f;
+    return *known;
   }
   const Evaluation e = timed_evaluation(inner_, x);
   ++computed_;
   store_->record(e);
+  return e;
+}
+
+std::vector<double> CachedProblem::fitness(const std::vector<double>& x) const { return evaluation(x).fitness; }
+
+std::vector<double> CachedProblem::fitness(const std::vector<double>& x, Outcome& outcome) const {
+  Evaluation e = evaluation(x);
+  outcome = std::move(e.outcome);
   return e.fitness;
 }
 
@@ -19,9 +27,9 @@ std::vector<Evaluation> CachedProblem::batch_fitness(const std::vector<std::vect
   std::vector<std::vector<double>> missing;
   std::vector<std::size_t> where;
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    if (std::optional<std::vector<double>> f = store_->find(xs[i])) {
+    if (std::optional<Evaluation> known = store_->find(xs[i])) {
       ++reused_;
-      out[i] = Evaluation{xs[i], *f, 0.0, "reused"};
+      out[i] = *known;
       if (finished) finished(i, out[i]);
     } else {
       missing.push_back(xs[i]);

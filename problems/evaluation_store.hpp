@@ -18,8 +18,9 @@ using EvaluationRecord = Evaluation;
 class EvaluationStore {
  public:
   virtual ~EvaluationStore() = default;
-  // The fitness recorded for exactly this x (bit for bit), if any.
-  virtual std::optional<std::vector<double>> find(const std::vector<double>& x) const = 0;
+  // The evaluation recorded for exactly this x (bit for bit), if any: its fitness and
+  // outcome as they were computed (its wall time as recorded).
+  virtual std::optional<Evaluation> find(const std::vector<double>& x) const = 0;
   virtual void record(const EvaluationRecord& r) = 0;
 };
 
@@ -31,6 +32,9 @@ class CachedProblem : public Problem {
   CachedProblem(const Problem& inner, std::shared_ptr<EvaluationStore> store)
       : inner_(inner), store_(std::move(store)) {}
   std::vector<double> fitness(const std::vector<double>& x) const override;
+  std::vector<double> fitness(const std::vector<double>& x, Outcome& outcome) const override;
+  // The whole evaluation of x, from the store or computed (and recorded) now.
+  Evaluation evaluation(const std::vector<double>& x) const;
   // The known designs from the store; the others in one batch of the inner problem, each
   // recorded as it finishes.
   std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,

@@ -1,5 +1,7 @@
 #include "ipopt_solver.hpp"
 
+#include <stdexcept>
+
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 
@@ -77,7 +79,19 @@ class Nlp : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number*, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    best_.status = "ipopt status " + std::to_string(static_cast<int>(status));
+    using T = SolverStatus::Termination;
+    switch (status) {
+      case Ipopt::SUCCESS:
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      case Ipopt::FEASIBLE_POINT_FOUND: best_.status.termination = T::converged; break;
+      case Ipopt::MAXITER_EXCEEDED: best_.status.termination = T::evaluation_limit; break;
+      case Ipopt::CPUTIME_EXCEEDED: best_.status.termination = T::time_limit; break;
+      case Ipopt::STOP_AT_TINY_STEP: best_.status.termination = T::roundoff_limited; break;
+      case Ipopt::USER_REQUESTED_STOP: best_.status.termination = T::stopped; break;
+      default: best_.status.termination = T::failed;
+    }
+    best_.status.code = static_cast<int>(status);
+    best_.status.message = "ipopt status " + std::to_string(best_.status.code);
   }
   OptimizeResult result() const { return best_; }
 
@@ -137,8 +151,17 @@ class Nlp : public Ipopt::TNLP {
 
 }  // namespace
 
+bool IpoptOptions::IsValid(std::string* why) const {
+  if (max_iterations >= 1 && tolerance > 0 && difference_step > 0) return true;
+  if (why)
+    *why = "ipopt options: max_iterations must be at least 1, the tolerance and the difference step positive";
+  return false;
+}
+
 OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>& x0,
                               const IpoptOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument(why);
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, x0, o);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
@@ -148,7 +171,7 @@ OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>&
   app->Options()->SetStringValue("sb", "yes");  // no banner
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     OptimizeResult r;
-    r.status = "ipopt failed to initialise";
+    r.status = {SolverStatus::Termination::not_run, 0, "ipopt failed to initialise"};
     return r;
   }
   app->OptimizeTNLP(nlp);

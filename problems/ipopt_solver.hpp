@@ -16,8 +16,11 @@ struct IpoptOptions {
   int max_iterations = 100;
   double tolerance = 1e-8;       // Ipopt's tol (scaled KKT error)
   double difference_step = 1e-5; // in the problem's coordinates (the unit box for designs)
+  // False, with the reason in *why, unless every option is positive.
+  bool IsValid(std::string* why) const;
 };
 
+// Throws std::invalid_argument for options that are not IsValid.
 OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>& x0,
                               const IpoptOptions& options);
 

@@ -29,13 +29,14 @@ struct Header {
 
 void broadcast_header(Header& h) { PMPI_Bcast(&h, 2, MPI_UINT64_T, 0, MPI_COMM_WORLD); }
 
-// One result on the wire: index, fitness size, fitness, wall time, details.
+// One result on the wire: index, fitness size, fitness, wall time, outcome.
 std::string encode(std::size_t index, const Evaluation& e) {
   const std::uint64_t head[2] = {index, e.fitness.size()};
   std::string out(reinterpret_cast<const char*>(head), sizeof head);
   out.append(reinterpret_cast<const char*>(e.fitness.data()), e.fitness.size() * sizeof(double));
   out.append(reinterpret_cast<const char*>(&e.wall_time), sizeof(double));
-  return out + e.details;
+  append_outcome(out, e.outcome);
+  return out;
 }
 
 std::size_t decode(const std::string& in, Evaluation& e) {
@@ -48,7 +49,9 @@ std::size_t decode(const std::string& in, Evaluation& e) {
   std::memcpy(e.fitness.data(), in.data() + at, head[1] * sizeof(double));
   at += head[1] * sizeof(double);
   std::memcpy(&e.wall_time, in.data() + at, sizeof(double));
-  e.details = in.substr(at + sizeof(double));
+  at += sizeof(double);
+  e.outcome = read_outcome(in, at);
+  if (at != in.size()) throw std::runtime_error("mpi: a result message longer than its content");
   return head[0];
 }
 

@@ -34,8 +34,8 @@ class MpiProblem : public Problem {
   MpiProblem(const MpiProblem&) = delete;
   MpiProblem& operator=(const MpiProblem&) = delete;
   std::vector<double> fitness(const std::vector<double>& x) const override { return inner_.fitness(x); }
-  std::vector<double> fitness(const std::vector<double>& x, std::string& details) const override {
-    return inner_.fitness(x, details);
+  std::vector<double> fitness(const std::vector<double>& x, Outcome& outcome) const override {
+    return inner_.fitness(x, outcome);
   }
   std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
                                         const EvaluationFinished& finished = {}) const override;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <nlopt.hpp>
 
@@ -19,6 +20,26 @@ const char* to_string(NloptAlgorithm a) {
     case NloptAlgorithm::mlsl: return "mlsl";
   }
   return "";
+}
+
+const char* to_string(SolverStatus::Termination t) {
+  switch (t) {
+    case SolverStatus::Termination::not_run: return "not run";
+    case SolverStatus::Termination::converged: return "converged";
+    case SolverStatus::Termination::evaluation_limit: return "evaluation limit";
+    case SolverStatus::Termination::time_limit: return "time limit";
+    case SolverStatus::Termination::roundoff_limited: return "roundoff limited";
+    case SolverStatus::Termination::stopped: return "stopped";
+    case SolverStatus::Termination::failed: return "failed";
+  }
+  return "unknown";
+}
+
+bool NloptOptions::IsValid(std::string* why) const {
+  if (max_evaluations >= 1 && relative_tolerance > 0 && constraint_tolerance >= 0 && penalty >= 0) return true;
+  if (why)
+    *why = "nlopt options: max_evaluations must be at least 1, the tolerances positive and the penalty at least 0";
+  return false;
 }
 
 bool parse_nlopt_algorithm(const std::string& name, NloptAlgorithm& out) {
@@ -107,6 +128,8 @@ double constraint(const std::vector<double>& x, std::vector<double>&, void* data
 
 OptimizeResult minimize_nlopt(const Problem& problem, std::vector<double> x0,
                               const NloptOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument(why);
   const auto [lower, upper] = problem.get_bounds();
   Context c{&problem, &o, lower, upper, {}, std::numeric_limits<double>::infinity(), {}, {}};
   nlopt::srand(o.seed);
@@ -135,11 +158,21 @@ OptimizeResult minimize_nlopt(const Problem& problem, std::vector<double> x0,
   }
   for (std::size_t i = 0; i < x0.size(); ++i) x0[i] = std::clamp(x0[i], lower[i], upper[i]);
   double f = 0.0;
+  using T = SolverStatus::Termination;
+  SolverStatus& status = c.best.status;
   try {
     const nlopt::result r = opt.optimize(x0, f);
-    c.best.status = "nlopt code " + std::to_string(static_cast<int>(r));
-  } catch (const std::exception& e) {  // roundoff-limited, forced stop...: keep the best
-    c.best.status = e.what();
+    status.code = static_cast<int>(r);
+    status.termination = r == nlopt::MAXEVAL_REACHED ? T::evaluation_limit
+                         : r == nlopt::MAXTIME_REACHED ? T::time_limit
+                                                       : T::converged;  // success, stopval, ftol, xtol
+    status.message = "nlopt code " + std::to_string(status.code);
+  } catch (const nlopt::roundoff_limited& e) {  // the C++ API throws the negative codes: keep the best
+    status = {T::roundoff_limited, nlopt::ROUNDOFF_LIMITED, e.what()};
+  } catch (const nlopt::forced_stop& e) {
+    status = {T::stopped, nlopt::FORCED_STOP, e.what()};
+  } catch (const std::exception& e) {
+    status = {T::failed, nlopt::FAILURE, e.what()};
   }
   return c.best;
 }

@@ -23,16 +23,44 @@ struct NloptOptions {
   // Methods without constraint support (BOBYQA, Sbplx, DIRECT-L, CRS2, MLSL) see
   // f + penalty * sum max(0, g)^2.
   double penalty = 1e3;
+  // False, with the reason in *why, for options no solve can use (no evaluations, a
+  // tolerance or penalty not positive).
+  bool IsValid(std::string* why) const;
 };
+
+// How a solve ended, as data (after Ceres' Summary::termination_type): the kind of end to
+// branch on, the solver's own return code, and its words.
+struct SolverStatus {
+  enum class Termination {
+    not_run,           // the solver did not start (Ipopt failed to initialise)
+    converged,         // a tolerance or the stop value reached
+    evaluation_limit,  // max_evaluations (NLopt) or max_iterations (Ipopt) spent
+    time_limit,
+    roundoff_limited,  // no further progress in floating point (the best point stands)
+    stopped,           // forced or user-requested stop
+    failed,            // the solver reports an error or an infeasible problem
+  };
+  Termination termination = Termination::not_run;
+  int code = 0;         // NLopt's nlopt_result or Ipopt's SolverReturn, as the library numbers it
+  std::string message;  // for people and summary.json: "nlopt code 4", "ipopt status 1", or
+                        // the message of the exception NLopt stopped with
+  // A normal end: converged or a limit reached; the best point is an answer.
+  bool ok() const {
+    return termination == Termination::converged || termination == Termination::evaluation_limit ||
+           termination == Termination::time_limit;
+  }
+};
+const char* to_string(SolverStatus::Termination t);
 
 struct OptimizeResult {
   std::vector<double> x;   // best feasible point (or least infeasible if none)
   double f = 0.0;          // its objective
   bool feasible = false;
   int evaluations = 0;
-  std::string status;      // NLopt's return code, or its exception's message
+  SolverStatus status;     // how the solve ended
 };
 
+// Throws std::invalid_argument for options that are not IsValid.
 OptimizeResult minimize_nlopt(const Problem& problem, std::vector<double> x0,
                               const NloptOptions& options);
 

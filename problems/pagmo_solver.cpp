@@ -1,6 +1,8 @@
 #include "pagmo_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -64,6 +66,43 @@ double hypervolume(const std::vector<std::vector<double>>& f, const std::vector<
     if (in) inside.push_back(p);
   }
   return inside.empty() ? 0.0 : pagmo::hypervolume(inside, false).compute(reference);
+}
+
+std::size_t knee(const std::vector<std::vector<double>>& f) {
+  const std::size_t k = f.front().size();
+  std::vector<double> lo(k, std::numeric_limits<double>::infinity()), hi(k, -lo[0]);
+  for (const auto& p : f)
+    for (std::size_t j = 0; j < k; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    double d = 0.0;
+    for (std::size_t j = 0; j < k; ++j) {
+      const double range = hi[j] - lo[j];
+      d += range > 0 ? std::pow((f[i][j] - lo[j]) / range, 2) : 0.0;
+    }
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+std::size_t extreme(const std::vector<std::vector<double>>& f, std::size_t objective) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (f[i][objective] < f[best][objective]) best = i;
+  return best;
+}
+
+bool MultiObjectiveOptions::IsValid(std::string* why) const {
+  const char* reason = nullptr;
+  if (algorithm == MultiObjectiveAlgorithm::nsga2 && (population < 8 || population % 4 != 0))
+    reason = "pareto: NSGA-II needs a population that is a multiple of 4, at least 8";
+  else if (population < 3)
+    reason = "pareto: the population needs at least 3 designs";
+  else if (!(penalty >= 0))
+    reason = "pareto: the constraint penalty must be at least 0";
+  if (reason && why) *why = reason;
+  return reason == nullptr;
 }
 
 namespace {
@@ -193,9 +232,8 @@ std::unique_ptr<Problem> zdt_problem(unsigned id, unsigned dimension) {
 ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& o,
                          const std::vector<double>& reference, const GenerationFinished& progress) {
   if (problem.get_nobj() < 2) throw std::invalid_argument("pareto: the problem has one objective");
-  if (o.algorithm == MultiObjectiveAlgorithm::nsga2 && (o.population < 8 || o.population % 4 != 0))
-    throw std::invalid_argument("pareto: NSGA-II needs a population that is a multiple of 4, at least 8");
-  if (o.population < 3) throw std::invalid_argument("pareto: the population needs at least 3 designs");
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument(why);
   if (reference.size() != problem.get_nobj())
     throw std::invalid_argument("pareto: the reference point needs one value per objective");
   Archive archive;

@@ -36,6 +36,9 @@ struct MultiObjectiveOptions {
   unsigned generations = 50;
   unsigned seed = 1;
   double penalty = 1e3;
+  // False, with the reason in *why, for a population the algorithm cannot use (NSGA-II: a
+  // multiple of 4, at least 8; any: at least 3) or a negative penalty.
+  bool IsValid(std::string* why) const;
 };
 
 struct ParetoFront {
@@ -60,5 +63,11 @@ std::unique_ptr<Problem> zdt_problem(unsigned id, unsigned dimension);
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f);
 // The hypervolume `f` dominates up to `reference` (points outside it count nothing).
 double hypervolume(const std::vector<std::vector<double>>& f, const std::vector<double>& reference);
+// The knee of a front `f` (non-empty): the point nearest the ideal point once every
+// objective is scaled to [0, 1] over the front (the design that gives up least, in
+// proportion, on every count); the first such point on a tie.
+std::size_t knee(const std::vector<std::vector<double>>& f);
+// The point of `f` (non-empty) lowest in `objective`; the first on a tie.
+std::size_t extreme(const std::vector<std::vector<double>>& f, std::size_t objective);
 
 }  // namespace truckopt

@@ -8,11 +8,11 @@
 namespace truckopt {
 
 Evaluation timed_evaluation(const std::vector<double>& x,
-                            const std::function<std::vector<double>(std::string& details)>& fitness) {
+                            const std::function<std::vector<double>(Outcome& outcome)>& fitness) {
   const auto start = std::chrono::steady_clock::now();
   Evaluation e;
   e.x = x;
-  e.fitness = fitness(e.details);
+  e.fitness = fitness(e.outcome);
   e.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return e;
 }

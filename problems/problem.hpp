@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "outcome.hpp"
+
 namespace truckopt {
 
 // One finished evaluation, as the evaluation store keeps it.
@@ -16,7 +18,7 @@ struct Evaluation {
   std::vector<double> x;        // as the solver asked (the unit box for designs)
   std::vector<double> fitness;  // [f..., g...]
   double wall_time = 0.0;       // s
-  std::string details;          // per-scenario metrics and statuses, as the problem tells
+  Outcome outcome;              // what the runs did (empty for problems without one)
 };
 
 // Called once per design of a batch as soon as it is finished (from any thread, never two
@@ -28,10 +30,11 @@ class Problem {
   virtual ~Problem() = default;
   // [f, g_1, ..., g_m] with g_i <= 0 feasible ([f_1..f_k, g...] for k = get_nobj()).
   virtual std::vector<double> fitness(const std::vector<double>& x) const = 0;
-  // The same, with a one-line account of what was evaluated (per-scenario metrics and
-  // statuses) for the evaluation record; problems without one leave it empty.
-  virtual std::vector<double> fitness(const std::vector<double>& x, std::string& details) const {
-    details.clear();
+  // The same, with the typed outcome of what was evaluated (per-scenario metrics and
+  // statuses, critical speed, L/V) for the evaluation record; problems without one leave
+  // it empty.
+  virtual std::vector<double> fitness(const std::vector<double>& x, Outcome& outcome) const {
+    outcome = Outcome{};
     return fitness(x);
   }
   // Many designs at once (a generation, a set of difference probes, a sweep): problems
@@ -44,12 +47,12 @@ class Problem {
   virtual std::size_t get_nobj() const { return 1; }  // objectives before the constraints
 };
 
-// Evaluates one design through `fitness` (which fills in the details), timing it: the
+// Evaluates one design through `fitness` (which fills in the outcome), timing it: the
 // building block of every batch.
 Evaluation timed_evaluation(const std::vector<double>& x,
-                            const std::function<std::vector<double>(std::string& details)>& fitness);
+                            const std::function<std::vector<double>(Outcome& outcome)>& fitness);
 inline Evaluation timed_evaluation(const Problem& problem, const std::vector<double>& x) {
-  return timed_evaluation(x, [&](std::string& details) { return problem.fitness(x, details); });
+  return timed_evaluation(x, [&](Outcome& outcome) { return problem.fitness(x, outcome); });
 }
 
 // Runs `xs` on `threads` workers through `evaluate_one`, reporting each as it finishes.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 #include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -59,7 +60,8 @@ class Progress : public Problem {
   mutable double best_ = 1e300;
 };
 
-// Lead wheelset of the baseline and the best design on the first scenario, over time.
+// Lead wheelset of the baseline and the best design on the first scenario, over time: the
+// one run optimize repeats, as time histories are not part of an evaluation's outcome.
 std::string before_after_csv(const Study& s, const VehicleParams& best) {
   const Scenario& sc = s.setup->scenarios.front();
   auto run = [&](const VehicleParams& p) {
@@ -112,8 +114,8 @@ int run_optimize(const OptimizeArgs& a) {
     return 2;
   }
   try {
-    const CurvingProblem problem(s.setup, s.constrained);
-    const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
+    const auto problem = make_curving_problem(s.setup, s.constrained);
+    const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "optimize");
     const auto db = open_evaluations(dir.path(), a.resume);
     resume_on_interrupt(resume_command("optimize", a, dir.path()));
@@ -130,7 +132,7 @@ int run_optimize(const OptimizeArgs& a) {
     nlohmann::json j;
     j["tool"] = tool_version();
     j["study"] = s.name;
-    j["solver"] = {{"algorithm", s.ipopt ? "ipopt" : to_string(s.solver.algorithm)}, {"status", r.status},
+    j["solver"] = {{"algorithm", s.ipopt ? "ipopt" : to_string(s.solver.algorithm)}, {"status", r.status.message},
                    {"max_evaluations", s.solver.max_evaluations}, {"seed", s.solver.seed}};
     j["baseline_objective"] = baseline;
     j["best_objective"] = r.f;
@@ -140,15 +142,18 @@ int run_optimize(const OptimizeArgs& a) {
     for (std::size_t i = 0; i < values.size(); ++i) best[s.setup->space.variables()[i].name] = values[i];
     j["best_design"] = best;
     // The best design's own numbers per scenario, as `truckopt simulate best.yaml` gives
-    // them for the first scenario.
-    const auto runs = evaluate({s.setup->space.apply(s.setup->base, r.x)}, s.setup->scenarios,
-                               s.setup->threads)[0];
+    // them for the first scenario: its outcome, as evaluated (the solvers return a point
+    // they evaluated, so this is the database's record, not a new run).
+    const std::optional<Evaluation> recorded = db->find(r.x);
+    const Outcome best_outcome = recorded ? recorded->outcome : cached.evaluation(r.x).outcome;
     nlohmann::json per = nlohmann::json::array();
-    for (std::size_t i = 0; i < runs.size(); ++i)
+    for (std::size_t i = 0; i < best_outcome.scenarios.size(); ++i) {
+      const ScenarioOutcome& o = best_outcome.scenarios[i];
       per.push_back({{"scenario", s.setup->scenarios[i].name},
-                     {"status", runs[i].status == RunStatus::ok ? std::string("ok") : runs[i].message},
-                     {"peak_flange_force_N", runs[i].curving.peak_flange_force},
-                     {"total_wear_work_J", runs[i].curving.total_wear_work}});
+                     {"status", o.status == RunStatus::ok ? std::string("ok") : o.message},
+                     {"peak_flange_force_N", o.peak_flange_force},
+                     {"total_wear_work_J", o.total_wear_work}});
+    }
     j["best_scenarios"] = per;
     dir.write("summary.json", j.dump(2) + "\n");
     dir.write("history.csv", progress.history_csv());

@@ -2,9 +2,7 @@
 #include "cli/pareto_command.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <iostream>
-#include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -13,6 +11,7 @@
 #include "input/config.hpp"
 #include "output/evaluation_db.hpp"
 #include "mpi_evaluation.hpp"
+#include "pagmo_solver.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
 #include "input/study.hpp"
@@ -20,31 +19,19 @@
 namespace truckopt {
 namespace {
 
-// The knee: the front point nearest the ideal point once every objective is scaled to
-// [0, 1] over the front (the design that gives up least, in proportion, on every count).
-std::size_t knee(const std::vector<std::vector<double>>& f) {
-  const std::size_t k = f.front().size();
-  std::vector<double> lo(k, std::numeric_limits<double>::infinity()), hi(k, -lo[0]);
-  for (const auto& p : f)
-    for (std::size_t j = 0; j < k; ++j) lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
-  std::size_t best = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    double d = 0.0;
-    for (std::size_t j = 0; j < k; ++j) {
-      const double range = hi[j] - lo[j];
-      d += range > 0 ? std::pow((f[i][j] - lo[j]) / range, 2) : 0.0;
-    }
-    if (d < best_d) best_d = d, best = i;
+// A compared car's outcome in one line for summary.json: each scenario's status, wear
+// work and peak flange force, then the critical speed and the sustained L/V where computed.
+std::string outcome_text(const Study& s, const Outcome& o) {
+  std::string text;
+  for (std::size_t i = 0; i < o.scenarios.size(); ++i) {
+    const ScenarioOutcome& r = o.scenarios[i];
+    text += (i ? "; " : "") + s.setup->scenarios[i].name + ": " +
+            (r.status == RunStatus::ok ? std::string("ok") : r.message) + ", wear work " +
+            std::to_string(r.total_wear_work) + " J, peak flange force " + std::to_string(r.peak_flange_force) + " N";
   }
-  return best;
-}
-
-std::size_t extreme(const std::vector<std::vector<double>>& f, std::size_t objective) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < f.size(); ++i)
-    if (f[i][objective] < f[best][objective]) best = i;
-  return best;
+  if (o.critical_speed) text += "; critical speed " + std::to_string(o.critical_speed->speed) + " m/s";
+  if (o.sustained_l_over_v) text += "; sustained L/V " + std::to_string(*o.sustained_l_over_v);
+  return text;
 }
 
 nlohmann::json objectives_json(const Study& s, const std::vector<double>& f) {
@@ -148,8 +135,8 @@ int run_pareto(const ParetoArgs& a) {
   }
   try {
     const auto start = std::chrono::steady_clock::now();
-    const CurvingProblem problem(s.setup, s.constrained);
-    const MpiProblem spread(problem);  // from here on, leaving releases the other ranks
+    const auto problem = make_curving_problem(s.setup, s.constrained);
+    const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "pareto");
     const auto db = open_evaluations(dir.path(), a.resume);
     resume_on_interrupt(resume_command("pareto", a, dir.path()));
@@ -159,9 +146,9 @@ int run_pareto(const ParetoArgs& a) {
     nlohmann::json marked = nlohmann::json::array();
     std::string marked_csv = points_header(s);
     for (const auto& [name, car] : s.marked) {
-      std::string details;
-      const std::vector<double> f = problem.vehicle_fitness(car, details);
-      marked.push_back({{"name", name}, {"objectives", objectives_json(s, f)}, {"details", details}});
+      Outcome outcome;
+      const std::vector<double> f = problem->vehicle_fitness(car, outcome);
+      marked.push_back({{"name", name}, {"objectives", objectives_json(s, f)}, {"details", outcome_text(s, outcome)}});
       marked_csv += point_row(s, name, f);
     }
 

@@ -16,6 +16,7 @@
 #include "channels.hpp"
 #include "input/config.hpp"
 #include "curving.hpp"
+#include "curving_metrics.hpp"
 #include "parallel.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
@@ -46,35 +47,6 @@ std::string catalog_names() {
   std::string n;
   for (const CatalogEntry& e : catalog()) n += std::string(n.empty() ? "" : ", ") + e.name;
   return n;
-}
-
-struct Metric {
-  std::string column;
-  double (*of)(const CurvingSummary&, int wheelset);
-  int wheelset = 0;  // for the per-wheelset metrics
-  double value(const CurvingSummary& s) const { return of(s, wheelset); }
-};
-
-const std::vector<Metric>& metrics() {
-  static const std::vector<Metric> m = [] {
-    std::vector<Metric> v;
-    const std::pair<const char*, double (*)(const CurvingSummary&, int)> per_wheelset[] = {
-        {"peak_flange_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_flange_force; }},
-        {"peak_wheel_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_wheel_lateral_force; }},
-        {"peak_net_lateral_force_N", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_net_lateral_force; }},
-        {"peak_aoa_rad", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_angle_of_attack; }},
-        {"peak_lateral_m", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_lateral; }},
-        {"peak_lv", [](const CurvingSummary& s, int i) { return s.wheelsets[i].peak_l_over_v; }},
-        {"wear_work_J", [](const CurvingSummary& s, int i) { return s.wheelsets[i].wear_work; }},
-    };
-    for (int i = 0; i < kWheelsetCount; ++i)
-      for (const auto& [name, f] : per_wheelset) v.push_back({fmt::format("ws{}_{}", i + 1, name), f, i});
-    // The wheelset index is unused for the car's totals.
-    v.push_back({"peak_flange_force_N", [](const CurvingSummary& s, int) { return s.peak_flange_force; }});
-    v.push_back({"total_wear_work_J", [](const CurvingSummary& s, int) { return s.total_wear_work; }});
-    return v;
-  }();
-  return m;
 }
 
 // Values of one swept key: a list, or {from, to, count, unit}.
@@ -151,14 +123,6 @@ std::string csv_escape(const std::string& s) {
 
 }  // namespace
 
-const std::vector<std::string>& sweep_metric_columns() {
-  static const std::vector<std::string> c = [] {
-    std::vector<std::string> v;
-    for (const Metric& m : metrics()) v.push_back(m.column);
-    return v;
-  }();
-  return c;
-}
 
 Sweep read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node doc = load_yaml_file(path);
@@ -231,7 +195,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
       } else {
         plot.x = p.text("x");
         if (!listed(s.keys, plot.x)) p.fail("x", plots[i]["x"], "expected a swept key");
-        plot.y = names(p, "y", [](const std::string& c) { return listed(sweep_metric_columns(), c); },
+        plot.y = names(p, "y", [](const std::string& c) { return listed(curving_metric_columns(), c); },
                        "unknown metric (e.g. ws1_peak_flange_force_N, total_wear_work_J)");
       }
       p.finish();
@@ -266,7 +230,7 @@ std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) 
   std::string out = "point";
   for (const std::string& k : s.keys) out += "," + csv_escape(k) + "," + csv_escape(k + " (number)");
   out += ",status";
-  for (const std::string& m : sweep_metric_columns()) out += "," + m;
+  for (const std::string& m : curving_metric_columns()) out += "," + m;
   out += "\n";
   for (std::size_t i = 0; i < s.points.size(); ++i) {
     out += std::to_string(i + 1);
@@ -276,7 +240,7 @@ std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) 
     }
     const PointResult& r = results[i];
     out += "," + std::string(r.status == RunStatus::ok ? "ok" : to_string(r.status));
-    for (const Metric& m : metrics())
+    for (const CurvingMetricColumn& m : curving_metrics())
       out += fmt::format(",{:.10g}", m.value(r.curving));
     out += "\n";
   }
@@ -360,7 +324,7 @@ std::string plots_script(const Sweep& s, std::vector<std::string>& figures) {
     std::string plot = "plot ";
     for (std::size_t k = 0; k < p.y.size(); ++k) {
       int col = metric_base;
-      while (sweep_metric_columns()[static_cast<std::size_t>(col - metric_base)] != p.y[k]) ++col;
+      while (curving_metric_columns()[static_cast<std::size_t>(col - metric_base)] != p.y[k]) ++col;
       const std::string x = numeric ? std::to_string(number_col) : "0";
       const std::string ticks = numeric ? "" : fmt::format(":xticlabels({})", value_col);
       plot += fmt::format(
@@ -425,7 +389,7 @@ int run_sweep(const StudyArgs& args) {
       for (const auto& [key, value] : s.points[i].settings) p["settings"][key] = value;
       p["status"] = results[i].status == RunStatus::ok ? std::string("ok") : results[i].message;
       p["sim_time_s"] = results[i].sim_time;
-      for (const Metric& m : metrics())
+      for (const CurvingMetricColumn& m : curving_metrics())
         p["metrics"][m.column] = m.value(results[i].curving);
       j["points"].push_back(p);
     }

@@ -51,9 +51,6 @@ struct Sweep {
 // Throws ConfigError naming file, line and key.
 Sweep read_sweep(const std::string& path, const std::vector<std::string>& overrides);
 
-// The metric columns of points.csv, in order.
-const std::vector<std::string>& sweep_metric_columns();
-
 int run_sweep(const StudyArgs& args);
 
 }  // namespace truckopt

@@ -205,6 +205,9 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     if (t != "penalty" && t != "constraint")
       lv.fail("treatment", lv.raw("treatment"), "expected penalty or constraint");
     s.constrained = s.constrained || t == "constraint";
+    // Its own weight (the L/V penalty once silently took the critical speed's).
+    setup->l_over_v_penalty_weight =
+        lv.quantity_or("weight", dim::none, Bound::non_negative, setup->l_over_v_penalty_weight);
     lv.finish();
   }
   setup->threads = static_cast<int>(root.quantity_or("threads", dim::none, Bound::positive, 1));
@@ -228,8 +231,8 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
 int serve_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind) {
   try {
     const Study s = read_study(path, overrides, kind);
-    const CurvingProblem problem(s.setup, s.constrained);
-    serve_evaluations(problem);
+    const auto problem = make_curving_problem(s.setup, s.constrained);
+    serve_evaluations(*problem);
     return 0;
   } catch (const std::exception&) {
     return 2;  // rank 0 reads the same study and says what is wrong

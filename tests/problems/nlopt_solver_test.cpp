@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <cmath>
 
 namespace truckopt {
@@ -48,12 +50,40 @@ TEST_P(NloptOnBoundedQuadratic, FindsTheClippedMinimum) {
   const OptimizeResult r = minimize_nlopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, o);
   // Local methods to 1e-4; the global ones stop on the evaluation budget: 1e-2.
   const double tol = local ? 1e-4 : 1e-2;
-  ASSERT_EQ(r.x.size(), 3u) << r.status;
+  ASSERT_EQ(r.x.size(), 3u) << r.status.message;
   EXPECT_NEAR(r.x[0], 0.3, tol) << to_string(o.algorithm);
   EXPECT_NEAR(r.x[1], 0.7, tol) << to_string(o.algorithm);
   EXPECT_NEAR(r.x[2], 1.0, tol) << to_string(o.algorithm);
   EXPECT_NEAR(r.f, 0.16, 10 * tol) << to_string(o.algorithm);
   EXPECT_GT(r.evaluations, 0);
+}
+
+TEST(NloptStatus, AnEvaluationBudgetSpentIsAnEnumWithNloptsCode) {
+  NloptOptions o;
+  o.max_evaluations = 5;
+  const OptimizeResult r = minimize_nlopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, o);
+  EXPECT_EQ(r.status.termination, SolverStatus::Termination::evaluation_limit);
+  EXPECT_EQ(r.status.code, 5);  // NLOPT_MAXEVAL_REACHED
+  EXPECT_EQ(r.status.message, "nlopt code 5");
+  EXPECT_TRUE(r.status.ok());
+  o.max_evaluations = 4000;
+  EXPECT_EQ(minimize_nlopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, o).status.termination,
+            SolverStatus::Termination::converged);
+}
+
+TEST(NloptOptions, IsValidRefusesNoEvaluationsAndIsCheckedBeforeSolving) {
+  NloptOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.max_evaluations = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("max_evaluations"), std::string::npos) << why;
+  EXPECT_THROW(minimize_nlopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, o), std::invalid_argument);
+  IpoptOptions io;
+  EXPECT_TRUE(io.IsValid(&why)) << why;
+  io.difference_step = 0.0;
+  EXPECT_FALSE(io.IsValid(&why));
+  EXPECT_THROW(minimize_ipopt(BoundedQuadratic{}, {0.5, 0.5, 0.5}, io), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, NloptOnBoundedQuadratic,
@@ -68,7 +98,7 @@ TEST(NloptConstrained, CobylaAndIsresSolveHs21) {
     o.algorithm = a;
     o.max_evaluations = a == NloptAlgorithm::isres ? 20000 : 2000;
     const OptimizeResult r = minimize_nlopt(Hs21{}, {10.0, 5.0}, o);
-    EXPECT_TRUE(r.feasible) << to_string(a) << " " << r.status;
+    EXPECT_TRUE(r.feasible) << to_string(a) << " " << r.status.message;
     EXPECT_NEAR(r.f, -99.96, a == NloptAlgorithm::isres ? 0.05 : 1e-4) << to_string(a);
     EXPECT_NEAR(r.x[0], 2.0, a == NloptAlgorithm::isres ? 0.1 : 1e-4) << to_string(a);
   }
@@ -99,7 +129,7 @@ TEST(Ipopt, FindsTheBoundedQuadraticsClippedMinimum) {
   const OptimizeResult r = minimize_ipopt(q, {0.5, 0.5, 0.5}, o);
   ASSERT_FALSE(q.batches.empty());
   for (std::size_t b : q.batches) EXPECT_EQ(b, 6u);
-  ASSERT_EQ(r.x.size(), 3u) << r.status;
+  ASSERT_EQ(r.x.size(), 3u) << r.status.message;
   EXPECT_NEAR(r.x[0], 0.3, 1e-4);
   EXPECT_NEAR(r.x[1], 0.7, 1e-4);
   EXPECT_NEAR(r.x[2], 1.0, 1e-4);
@@ -110,8 +140,8 @@ TEST(Ipopt, SolvesHs21) {
   IpoptOptions o;
   o.difference_step = 1e-6;
   const OptimizeResult r = minimize_ipopt(Hs21{}, {10.0, 5.0}, o);
-  EXPECT_TRUE(r.feasible) << r.status;
-  EXPECT_NEAR(r.f, -99.96, 1e-4) << r.status;
+  EXPECT_TRUE(r.feasible) << r.status.message;
+  EXPECT_NEAR(r.f, -99.96, 1e-4) << r.status.message;
   EXPECT_NEAR(r.x[0], 2.0, 1e-4);
   EXPECT_NEAR(r.x[1], 0.0, 1e-3);
 }

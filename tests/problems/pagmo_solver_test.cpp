@@ -124,6 +124,35 @@ TEST(ParetoFront, NonDominatedAndHypervolume) {
   EXPECT_DOUBLE_EQ(hypervolume({{5, 1}}, {4, 4}), 0.0);  // outside the reference box
 }
 
+TEST(ParetoFront, TheKneeIsNearestTheIdealPointInScaledObjectives) {
+  // Scaled over the front to [0, 1]: (0, 1), (0.25, 0.2), (0.5, 0.1), (1, 0). The second is
+  // nearest (0, 0): 0.0625 + 0.04 = 0.1025 against 0.26 for the third.
+  const std::vector<std::vector<double>> f{{0, 10}, {1, 2}, {2, 1}, {4, 0}};
+  EXPECT_EQ(knee(f), 1u);
+  // An objective with no spread counts nothing: the knee follows the other one.
+  EXPECT_EQ(knee({{3, 5}, {3, 1}, {3, 2}}), 1u);
+}
+
+TEST(ParetoFront, ExtremesAreTheLowestInEachObjectiveFirstOnATie) {
+  const std::vector<std::vector<double>> f{{2, 1}, {0, 3}, {0, 2}, {5, 1}};
+  EXPECT_EQ(extreme(f, 0), 1u);
+  EXPECT_EQ(extreme(f, 1), 0u);
+}
+
+TEST(MultiObjectiveOptions, IsValidRefusesPopulationsTheAlgorithmCannotUse) {
+  MultiObjectiveOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.population = 10;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "pareto: NSGA-II needs a population that is a multiple of 4, at least 8");
+  o.algorithm = MultiObjectiveAlgorithm::moead;
+  EXPECT_TRUE(o.IsValid(&why));
+  o.population = 2;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "pareto: the population needs at least 3 designs");
+}
+
 // pagmo's own ZDT1-3 (30 variables) through the same machinery, against the hypervolume
 // of each true front sampled finely: f1 in [0, 1], g = 1.
 double true_zdt_hypervolume(unsigned id, const std::vector<double>& reference) {
