@@ -64,6 +64,7 @@ TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
   const nlohmann::json r = read_json(dir / "run" / "summary.json");
   EXPECT_EQ(r["evaluations"]["computed"].get<int>(), 0);
   EXPECT_EQ(r["best_objective"].get<double>(), s["best_objective"].get<double>());
+  EXPECT_EQ(r["best_scenarios"], s["best_scenarios"]);  // from the database's outcomes, no new runs
 }
 
 TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
