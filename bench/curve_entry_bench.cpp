@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "evaluator.hpp"
 #include "analysis/simulation.hpp"
 #include "input/study.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "curving.hpp"
 #include "analysis/simulation.hpp"
 

@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "critical_speed.hpp"
 
 namespace {

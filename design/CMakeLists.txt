@@ -33,12 +33,18 @@ add_library(truckopt_design
   cli/stability_command.cpp
   cli/sweep_command.cpp
   cli/synth_command.cpp
-  input/config.cpp
+  input/case.cpp
+  input/case_reader.cpp
+  input/case_schema.cpp
+  input/case_writer.cpp
+  input/contact_source.cpp
+  input/contact_table_io.cpp
   input/profile_io.cpp
   input/profile_table.cpp
   input/study.cpp
   input/trace_io.cpp
   input/units.cpp
+  input/yaml_document.cpp
   output/evaluation_db.cpp
   output/html_report.cpp
   output/report.cpp

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "input/config.hpp"
+#include "input/config_error.hpp"
 #include "input/trace_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

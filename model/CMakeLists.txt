@@ -14,7 +14,9 @@ add_library(truckopt_model
   contact/profiles.cpp
   contact/wheel_rail.cpp
   freight_car.cpp
+  quantity.cpp
   track.cpp
+  vehicle_parameters.cpp
   vehicle_params.cpp
 )
 target_include_directories(truckopt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -17,8 +17,6 @@
 
 namespace truckopt {
 
-inline constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
-
 // Why a state cannot be evaluated (expected outcomes of a run, returned as data).
 enum class ModelStatus {
   ok,

@@ -118,4 +118,28 @@ RelativeCentreline relative_centreline(const TrackPoint& a, const TrackPoint& b,
   return r;
 }
 
+namespace {
+constexpr double kFoot = 0.3048;  // m, exact
+}  // namespace
+
+double curvature_from_degree_of_curve(double degree_of_curve) {
+  return std::sin(0.5 * degree_of_curve) / (50.0 * kFoot);
+}
+
+double degree_of_curve_from_curvature(double curvature) {
+  return 2.0 * std::asin(std::min(1.0, 50.0 * kFoot * curvature));
+}
+
+double equilibrium_cant(double speed, double curvature) { return speed * speed * curvature / kGravity; }
+
+double cant_deficiency(double speed, double curvature, double superelevation) {
+  return equilibrium_cant(speed, curvature) - superelevation;
+}
+
+double balancing_speed(double curvature, double cant) {
+  return curvature > 0 && cant > 0 ? std::sqrt(kGravity * cant / curvature) : 0.0;
+}
+
+double carbody_start_position(double half_truck_spacing) { return -half_truck_spacing; }
+
 }  // namespace truckopt

@@ -13,6 +13,8 @@
 
 namespace truckopt {
 
+inline constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
+
 struct TrackLayout {
   double tangent_length = 0.0;  // m, from s = 0 to the start of the entry spiral
   double spiral_length = 0.0;   // m, each of entry and exit spirals; 0 means a step change
@@ -71,5 +73,21 @@ struct RelativeCentreline {
 };
 RelativeCentreline relative_centreline(const TrackPoint& a, const TrackPoint& b, double ahead,
                                        double speed);
+
+// How a curve and a speed are specified (thesis section 2.4). The degree of curve D is the
+// angle a 100 ft chord subtends (SUBROUTINE INITIAL): curvature 1/R = sin(D/2) / 50 ft.
+double curvature_from_degree_of_curve(double degree_of_curve);  // rad -> 1/m
+double degree_of_curve_from_curvature(double curvature);        // 1/m -> rad (pi at most)
+// The small-angle balance phi_d = V^2 / (g R) - phi_SE (eq. 2.12): V^2 rho / g, the cant
+// that balances speed V on curvature rho, rad. The cant deficiency is it minus the
+// superelevation; the superelevation for a given cant deficiency is it minus that.
+double equilibrium_cant(double speed, double curvature);
+double cant_deficiency(double speed, double curvature, double superelevation);
+// The speed at which `cant` (superelevation plus the cant deficiency allowed) balances
+// curvature rho: sqrt(g cant / rho), m/s; 0 when rho or cant is not positive.
+double balancing_speed(double curvature, double cant);
+// The carbody centre's s at t = 0 so that the lead truck starts at s = 0
+// (SUBROUTINE CURVE: DIS(1) = 0, DIS(2) = -L, DIS(3) = -2L), m.
+double carbody_start_position(double half_truck_spacing);
 
 }  // namespace truckopt

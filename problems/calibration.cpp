@@ -14,12 +14,6 @@
 
 namespace truckopt {
 
-VehicleParams with_values(const VehicleParams& base, const DesignSpace& space, const std::vector<double>& values) {
-  VehicleParams p = base;
-  for (std::size_t i = 0; i < space.size(); ++i) space.variables()[i].member(p) = values[i];
-  return p;
-}
-
 std::vector<std::vector<double>> simulated_channels(const VehicleParams& car, const CalibrationTarget& t,
                                                     std::string* status) {
   const Scenario& s = t.scenario;
@@ -82,7 +76,7 @@ struct ScenarioResiduals {
   const CalibrationTarget* target;
   std::shared_ptr<const ceres::LossFunction> loss;
   bool operator()(double const* const* parameters, double* residuals) const {
-    const auto sim = simulated_channels(with_values(*base, *space, values_of(*space, parameters[0])), *target);
+    const auto sim = simulated_channels(space->with_values(*base, values_of(*space, parameters[0])), *target);
     std::size_t k = 0;
     for (std::size_t c = 0; c < sim.size(); ++c)
       for (std::size_t i = 0; i < sim[c].size(); ++i, ++k) {

@@ -75,7 +75,4 @@ CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
 std::vector<std::vector<double>> simulated_channels(const VehicleParams& car, const CalibrationTarget& target,
                                                     std::string* status = nullptr);
 
-// The car with `values` (SI) set on `space`'s variables.
-VehicleParams with_values(const VehicleParams& base, const DesignSpace& space, const std::vector<double>& values);
-
 }  // namespace truckopt

@@ -11,8 +11,11 @@ bool DesignVariable::IsValid(std::string* why) const {
     if (why) *why = "design variable '" + name + "': " + m;
     return false;
   };
-  if (!member) return fail("sets no parameter");
+  if (!parameter) return fail("sets no parameter");
   if (!(lower < upper)) return fail("needs lower < upper");
+  if (!parameter->domain.contains(lower) || !parameter->domain.contains(upper))
+    return fail("bounds outside the physical domain of " + parameter->path() + " (" +
+                parameter->domain.describe() + ")");
   if (log_scale && !(lower > 0)) return fail("log scaling needs a positive lower bound");
   if (!(baseline >= lower && baseline <= upper)) return fail("baseline outside the bounds");
   return true;
@@ -42,8 +45,13 @@ DesignSpace::DesignSpace(std::vector<DesignVariable> variables) : vars_(std::mov
 
 VehicleParams DesignSpace::apply(const VehicleParams& base, const std::vector<double>& unit) const {
   if (unit.size() != vars_.size()) throw std::invalid_argument("design space: wrong dimension");
+  return with_values(base, values(unit));
+}
+
+VehicleParams DesignSpace::with_values(const VehicleParams& base, const std::vector<double>& values) const {
+  if (values.size() != vars_.size()) throw std::invalid_argument("design space: wrong dimension");
   VehicleParams p = base;
-  for (std::size_t i = 0; i < vars_.size(); ++i) vars_[i].member(p) = vars_[i].from_unit(unit[i]);
+  for (std::size_t i = 0; i < vars_.size(); ++i) vars_[i].parameter->set(p, values[i]);
   return p;
 }
 

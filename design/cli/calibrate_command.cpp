@@ -44,7 +44,8 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   s.name = root.text_or("name", "calibration");
   s.base_source = root.text("base");
   s.base = load_case_document(s.base_source);
-  s.car = read_case(YAML::Clone(s.base), s.base_source).vehicle;
+  ContactTableCache contacts;  // the scenarios mostly share the base case's contact
+  s.car = read_case(YAML::Clone(s.base), s.base_source, &contacts).vehicle;
 
   const YAML::Node list = root.raw("parameters");
   if (!list.IsSequence() || list.size() == 0) root.fail("parameters", list, "expected a list of parameters");
@@ -54,9 +55,9 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
     if (!v.has("scale")) dv.log_scale = dv.lower > 0;  // positive: in log space, so probes cannot cross zero
     std::string why;
     if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
-    const double start = v.quantity_or("start", vehicle_parameter_dimension(dv.path), Bound::any, dv.baseline);
+    const double start = v.quantity_or("start", dv.parameter->dimension, Bound::any, dv.baseline);
     if (start < dv.lower || start > dv.upper) v.fail("start", v.raw("start"), "outside [lower, upper]");
-    s.truth.push_back(v.optional_quantity("truth", vehicle_parameter_dimension(dv.path), Bound::any));
+    s.truth.push_back(v.optional_quantity("truth", dv.parameter->dimension, Bound::any));
     v.finish();
     s.parameters.push_back(dv);
     s.start.push_back(start);
@@ -69,7 +70,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     Section sc(scenarios[i], "scenarios[" + std::to_string(i) + "]", path);
     std::vector<std::string> sets;
-    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets);
+    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     if (i == 0) s.first_sets = sets;
     CalibrationTarget t;
     t.scenario = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
@@ -173,7 +174,7 @@ int run_calibrate(const CalibrateArgs& a) {
     for (std::size_t i = 0; i < r.parameters.size(); ++i) {
       const FittedParameter& p = r.parameters[i];
       nlohmann::json q = {{"name", p.name}, {"path", s.parameters[i].path},
-                          {"unit", describe(vehicle_parameter_dimension(s.parameters[i].path))},
+                          {"unit", describe(s.parameters[i].parameter->dimension)},
                           {"initial", p.initial}, {"fitted", p.fitted}, {"fitted_in", p.log_scale ? "log" : "linear"},
                           {"determined", p.determined}};
       q["standard_error"] = p.standard_error ? nlohmann::json(*p.standard_error) : nlohmann::json(nullptr);
@@ -210,8 +211,8 @@ int run_calibrate(const CalibrateArgs& a) {
     dir.write("calibrated.yaml", case_yaml(s.base, s.first_sets, space, fitted,
                                            "The vehicle of calibration '" + s.name + "' with its fitted values."));
     for (std::size_t k = 0; k < s.targets.size(); ++k) {
-      const auto initial = simulated_channels(with_values(s.car, space, s.start), s.targets[k]);
-      const auto best = simulated_channels(with_values(s.car, space, fitted), s.targets[k]);
+      const auto initial = simulated_channels(space.with_values(s.car, s.start), s.targets[k]);
+      const auto best = simulated_channels(space.with_values(s.car, fitted), s.targets[k]);
       dir.write(fmt::format("fit-{}.csv", k + 1), fit_csv(s.targets[k], initial, best));
     }
     dir.write("fit.json", j.dump(2) + "\n");

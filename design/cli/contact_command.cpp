@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "contact/conicity.hpp"
+#include "input/contact_table_io.hpp"
 #include "input/profile_io.hpp"
 #include "input/profile_table.hpp"
 #include "output/html_report.hpp"
@@ -14,32 +15,6 @@
 
 namespace truckopt {
 namespace {
-
-// The table the simulation reads (first six columns) and what users look at beside it:
-// the rolling-radius and contact-angle differences, where the contacts lie, and the
-// profiles' curvatures there (wheel: d2R/dy2 in the cross-section, for Hertz contact
-// dimensions; rail: d2z/dy2), both wheels' from the mirrored left profiles.
-std::string table_csv(const ProfileTable& pt) {
-  std::string out =
-      "y_m,r_left_m,r_right_m,delta_left_rad,delta_right_rad,roll_rad,delta_r_m,"
-      "delta_delta_rad,contact_left_on_wheel_m,contact_right_on_wheel_m,"
-      "contact_left_on_rail_m,contact_right_on_rail_m,two_point_left,two_point_right,"
-      "wheel_curvature_left_1pm,wheel_curvature_right_1pm,rail_curvature_left_1pm,"
-      "rail_curvature_right_1pm\n";
-  const ContactTableData& d = pt.table.data;
-  for (std::size_t i = 0; i < d.y.size(); ++i) {
-    const RigidContactPoint& p = pt.table.points[i];
-    out += fmt::format(
-        "{:.7e},{:.10e},{:.10e},{:.10e},{:.10e},{:.10e},{:.7e},{:.7e},{:.7e},{:.7e},{:.7e},{:.7e},"
-        "{},{},{:.6e},{:.6e},{:.6e},{:.6e}\n",
-        d.y[i], d.r_left[i], d.r_right[i], d.delta_left[i], d.delta_right[i], d.roll[i],
-        d.r_left[i] - d.r_right[i], d.delta_left[i] - d.delta_right[i], p.y_w_left, p.y_w_right,
-        p.y_rail_left, p.y_rail_right, int(p.two_point_left), int(p.two_point_right),
-        pt.wheel.curvature(p.y_w_left), pt.wheel.curvature(-p.y_w_right),
-        pt.rail.curvature(p.y_rail_left), pt.rail.curvature(-p.y_rail_right));
-  }
-  return out;
-}
 
 bool plot(const RunDirectory& dir) {
   const std::string script = R"(set terminal pngcairo size 900,540
@@ -97,7 +72,7 @@ int run_contact(const ContactArgs& a) {
     const ProfileTable pt = build_profile_table(pair);
     const ContactTable table(pt.table.data);
     RunDirectory dir(a.out, "contact");
-    dir.write("contact_table.csv", table_csv(pt));
+    dir.write("contact_table.csv", contact_table_csv(pt));
     std::string con = "amplitude_m,equivalent_conicity\n";
     nlohmann::json conicity = nlohmann::json::object();
     for (int k = 1; k <= 40; ++k) {

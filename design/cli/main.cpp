@@ -14,7 +14,7 @@
 #include "cli/optimize_command.hpp"
 #include "cli/pareto_command.hpp"
 #include "cli/stability_command.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "output/run_directory.hpp"
 #include "output/report.hpp"
 #include "cli/simulate_command.hpp"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "curving_problem.hpp"
 #include "output/evaluation_db.hpp"
 #include "ipopt_solver.hpp"

@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "output/evaluation_db.hpp"
 #include "mpi_evaluation.hpp"
 #include "output/html_report.hpp"

@@ -5,7 +5,8 @@
 #include <fmt/format.h>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_writer.hpp"
 #include "curving.hpp"
 #include "output/report.hpp"
 #include "output/html_report.hpp"

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "critical_speed.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"

@@ -14,7 +14,8 @@
 
 #include "input/catalog.hpp"
 #include "channels.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_writer.hpp"
 #include "curving.hpp"
 #include "parallel.hpp"
 #include "output/html_report.hpp"
@@ -248,6 +249,7 @@ namespace {
 // Every point's case, read before anything runs so that a bad value stops the study.
 std::vector<CurveEntryCase> point_cases(const Sweep& s) {
   std::vector<CurveEntryCase> cases;
+  ContactTableCache contacts;  // most points share a contact
   for (const SweepPoint& p : s.points) {
     std::string base = s.base;
     for (const auto& [key, value] : p.settings)
@@ -257,7 +259,7 @@ std::vector<CurveEntryCase> point_cases(const Sweep& s) {
     for (const std::string& o : s.fixed) apply_override(doc, o, source);
     for (const auto& [key, value] : p.settings)
       if (key != "base") apply_override(doc, key + "=" + value, source);
-    cases.push_back(read_case(doc, source));
+    cases.push_back(read_case(doc, source, &contacts));
   }
   return cases;
 }

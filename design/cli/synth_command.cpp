@@ -9,7 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "channels.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_writer.hpp"
 #include "output/run_directory.hpp"
 #include "analysis/simulation.hpp"
 #include "input/trace_io.hpp"

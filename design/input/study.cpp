@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "input/case_schema.hpp"
 #include "input/catalog.hpp"
-#include "input/config.hpp"
 #include "mpi_evaluation.hpp"
 #include "input/yaml_section.hpp"
 
@@ -29,7 +29,7 @@ namespace {
 // objectives: [critical_speed, wear_work, ...], aggregate:, pareto: {algorithm, population,
 // generations, seed, penalty, reference: {objective: value}}.
 void read_tradeoff(Section& root, const std::string& path, const std::vector<Scenario>& scenarios,
-                   CurvingProblemSetup& setup, Study& s) {
+                   CurvingProblemSetup& setup, Study& s, ContactTableCache& contacts) {
   const YAML::Node list = root.raw("objectives");
   if (!list.IsSequence() || list.size() < 2 || list.size() > 3)
     root.fail("objectives", list, "expected a list of two or three of critical_speed, wear_work, peak_flange_force");
@@ -56,7 +56,7 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
     for (std::size_t i = 0; i < m.size(); ++i) {
       Section c(m[i], "marked[" + std::to_string(i) + "]", path);
       const std::string base = c.text("base");
-      s.marked.push_back({c.text_or("name", base), read_case(load_case_document(base), base).vehicle});
+      s.marked.push_back({c.text_or("name", base), read_case(load_case_document(base), base, &contacts).vehicle});
       c.finish();
     }
   }
@@ -81,32 +81,39 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
   p.finish();
 }
 
+// A design bound (`lower` or `upper`) in the parameter's dimension and physical domain.
+double read_bound(Section& v, const std::string& key, const VehicleParameter& p) {
+  const double x = v.quantity(key, p.dimension, Bound::any);
+  if (!p.domain.contains(x))
+    v.fail(key, v.raw(key), "outside the physical domain of " + p.path() + " (" + p.domain.describe() + ")");
+  return x;
+}
+
 }  // namespace
 
 DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale) {
   DesignVariable dv;
   dv.path = v.text("path");
   try {
-    dv.member = vehicle_parameter(dv.path);
+    dv.parameter = &vehicle_parameter(dv.path);
   } catch (const ConfigError& e) {
     v.fail("path", v.raw("path"), e.what());
   }
-  const Dimension d = vehicle_parameter_dimension(dv.path);
   dv.name = v.text_or("name", dv.path);
-  dv.lower = v.quantity("lower", d, Bound::any);
-  dv.upper = v.quantity("upper", d, Bound::any);
+  dv.lower = read_bound(v, "lower", *dv.parameter);
+  dv.upper = read_bound(v, "upper", *dv.parameter);
   const std::string scale = v.text_or("scale", default_scale);
   if (scale != "linear" && scale != "log") v.fail("scale", v.raw("scale"), "expected linear or log");
   dv.log_scale = scale == "log";
-  VehicleParams copy = base;
-  dv.baseline = dv.member(copy);
+  dv.baseline = dv.parameter->get(base);
   std::string why;
   if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
   return dv;
 }
 
 CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
-                                  const std::string& path, std::vector<std::string>& sets) {
+                                  const std::string& path, std::vector<std::string>& sets,
+                                  ContactTableCache* cache) {
   if (sc.has("set")) {
     const YAML::Node set = sc.raw("set");
     if (!set.IsMap()) sc.fail("set", set, "expected a mapping of case keys to values");
@@ -121,7 +128,7 @@ CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std
     doc = load_case_document(source);
   }
   for (const std::string& o : sets) apply_override(doc, o, path);
-  return read_case(doc, source);
+  return read_case(doc, source, cache);
 }
 
 Scenario make_scenario(const std::string& name, const CurveEntryCase& c) {
@@ -143,7 +150,8 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   const std::string base = root.text("base");
   s.base_source = base;
   s.base = load_case_document(base);
-  const CurveEntryCase base_case = read_case(YAML::Clone(s.base), s.base_source);
+  ContactTableCache contacts;  // the scenarios mostly share the base case's contact
+  const CurveEntryCase base_case = read_case(YAML::Clone(s.base), s.base_source, &contacts);
 
   std::vector<DesignVariable> vars;
   const YAML::Node design = root.raw("design");
@@ -161,7 +169,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section sc(list[i], "scenarios[" + std::to_string(i) + "]", path);
     std::vector<std::string> sets;
-    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets);
+    const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
     x.weight = sc.quantity_or("weight", dim::none, Bound::non_negative, 1.0);
     sc.finish();
@@ -196,7 +204,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
       setup->stability_table = scenarios.front().contact;
     }
   } else {
-    read_tradeoff(root, path, scenarios, *setup, s);
+    read_tradeoff(root, path, scenarios, *setup, s, contacts);
   }
   if (root.has("l_over_v")) {  // the 50 ms sustained wheel L/V (AAR Chapter XI practice)
     Section lv = root.child("l_over_v");

@@ -9,7 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "curving_problem.hpp"
 #include "nlopt_solver.hpp"
 #include "pagmo_solver.hpp"
@@ -39,12 +39,14 @@ struct Study {
 // The pieces every study format shares (optimize, pareto, calibrate):
 // A case document: a catalog entry by name, or a YAML file.
 YAML::Node load_case_document(const std::string& name);
-// A design variable {name, path, lower, upper, scale} on `base`'s vehicle.
+// A design variable {name, path, lower, upper, scale} on `base`'s vehicle; bounds outside
+// the parameter's physical domain (vehicle_parameters.hpp) are refused.
 DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale);
 // A scenario's case: `base` (or the scenario's own `base:` case) with its `set:` overrides,
-// which are also returned in `sets`.
+// which are also returned in `sets`. Contact tables come from `cache` (contact_source.hpp).
 CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std::string& base_source,
-                                  const std::string& path, std::vector<std::string>& sets);
+                                  const std::string& path, std::vector<std::string>& sets,
+                                  ContactTableCache* cache = nullptr);
 Scenario make_scenario(const std::string& name, const CurveEntryCase& c);
 // `base` with `overrides` and `values` set on `space`'s variables, as case YAML.
 std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "channels.hpp"
-#include "input/config.hpp"
+#include "input/config_error.hpp"
 #include "input/units.hpp"
 
 namespace truckopt {

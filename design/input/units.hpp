@@ -7,33 +7,9 @@
 
 #include <string>
 
+#include "quantity.hpp"  // Dimension and the named dimensions (dim::)
+
 namespace truckopt {
-
-// Exponents of mass, length and time; angles are dimensionless (rad = 1).
-struct Dimension {
-  int mass = 0, length = 0, time = 0;
-  bool operator==(const Dimension& o) const {
-    return mass == o.mass && length == o.length && time == o.time;
-  }
-  bool operator!=(const Dimension& o) const { return !(*this == o); }
-};
-
-// Named dimensions used by the configuration.
-namespace dim {
-inline constexpr Dimension none{0, 0, 0};           // ratios, angles
-inline constexpr Dimension length{0, 1, 0};
-inline constexpr Dimension time{0, 0, 1};
-inline constexpr Dimension mass{1, 0, 0};
-inline constexpr Dimension inertia{1, 2, 0};        // kg m^2
-inline constexpr Dimension speed{0, 1, -1};
-inline constexpr Dimension force{1, 1, -2};         // N
-inline constexpr Dimension moment{1, 2, -2};        // N m (also N m/rad)
-inline constexpr Dimension moment_length{1, 3, -2}; // N m^2 (spin creep coefficient)
-inline constexpr Dimension stiffness{1, 0, -2};     // N/m
-inline constexpr Dimension damping{1, 0, -1};       // N s/m
-inline constexpr Dimension rotational_damping{1, 2, -1};  // N m s/rad
-inline constexpr Dimension angular_rate{0, 0, -1};  // rad/s
-}  // namespace dim
 
 std::string describe(Dimension d);  // e.g. "force (N)"
 

@@ -1,8 +1,9 @@
 // Reading one YAML mapping of user input: keys with units and bounds, errors naming file,
-// line and key, and every key not read rejected (ConfigError, see config.hpp).
+// line and key, and every key not read rejected (ConfigError).
 #pragma once
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <set>
 #include <string>
@@ -10,7 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "input/config.hpp"
+#include "input/config_error.hpp"
 #include "input/units.hpp"
 
 namespace truckopt {
@@ -22,7 +23,9 @@ inline std::string where(const std::string& source, const YAML::Node& n) {
   return source + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
-enum class Bound { any, non_negative, positive };
+// The domain a value read must lie in (Bound::positive, Bound::non_negative, Bound::any or a
+// Bound::range): the model's Domain, under the name the readers use.
+using Bound = Domain;
 
 // One mapping of the input: reads its keys with units and bounds, and rejects the keys it
 // did not read.
@@ -152,8 +155,7 @@ class Section {
       throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + what + " (expected " +
                         describe(d) + ")" + got);
     }
-    if (bound == Bound::positive && !(x > 0.0)) fail(key, v, "must be positive");
-    if (bound == Bound::non_negative && !(x >= 0.0)) fail(key, v, "must not be negative");
+    if (!bound.contains(x)) fail(key, v, bound.requirement());
     return x;
   }
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "input/config.hpp"
+#include "input/case.hpp"
 #include "curving.hpp"
 #include "output/run_directory.hpp"
 #include "analysis/simulation.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "cli/contact_command.hpp"
 #include "cli/optimize_command.hpp"
 #include "cli/simulate_command.hpp"

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_schema.hpp"
 #include "support/cases.hpp"
 
 namespace truckopt {
@@ -18,12 +19,11 @@ DesignVariable breakout(const std::string& name, const std::string& path, double
   DesignVariable v;
   v.name = name;
   v.path = path;
-  v.member = vehicle_parameter(path);
+  v.parameter = &vehicle_parameter(path);
   v.lower = lower;
   v.upper = upper;
   v.log_scale = true;
-  VehicleParams copy = car;
-  v.baseline = v.member(copy);
+  v.baseline = v.parameter->get(car);
   return v;
 }
 

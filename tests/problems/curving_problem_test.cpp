@@ -3,7 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_schema.hpp"
 #include "nlopt_solver.hpp"
 #include "support/cases.hpp"
 
@@ -13,9 +14,8 @@ namespace {
 std::shared_ptr<CurvingProblemSetup> radial_setup() {
   const CurveEntryCase c = testing::catalog_case("radial");
   auto var = [&](const char* name, const char* path, double lo, double hi) {
-    auto member = vehicle_parameter(path);
-    VehicleParams p = c.vehicle;
-    return DesignVariable{name, path, lo, hi, true, member(p), member};
+    const VehicleParameter& parameter = vehicle_parameter(path);
+    return DesignVariable{name, path, lo, hi, true, parameter.get(c.vehicle), &parameter};
   };
   auto s = std::make_shared<CurvingProblemSetup>(
       c.vehicle,

@@ -1,12 +1,13 @@
 // Design variables and spaces (problems/design_space.cpp), with parameters found by their
-// case-file paths (design/input/config.cpp).
+// case-file paths (design/input/case_schema.cpp).
 #include "design_space.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_schema.hpp"
 #include "support/cases.hpp"
 
 namespace truckopt {
@@ -14,7 +15,7 @@ namespace {
 
 DesignVariable shear(double baseline = 1e7) {
   return {"k_S", "vehicle.interaxle.shear_stiffness", 1e5, 1e9, true, baseline,
-          vehicle_parameter("vehicle.interaxle.shear_stiffness")};
+          &vehicle_parameter("vehicle.interaxle.shear_stiffness")};
 }
 
 TEST(DesignVariable, LogScalingSpreadsDecadesEvenly) {
@@ -28,7 +29,7 @@ TEST(DesignVariable, LogScalingSpreadsDecadesEvenly) {
 TEST(DesignSpace, AppliesEachVariableToItsParameter) {
   const CurveEntryCase c = testing::catalog_case("baseline");
   DesignVariable kpx{"k_PX", "vehicle.primary.longitudinal_stiffness", 1e6, 1e9, false, 5e8,
-                     vehicle_parameter("vehicle.primary.longitudinal_stiffness")};
+                     &vehicle_parameter("vehicle.primary.longitudinal_stiffness")};
   const DesignSpace space({shear(), kpx});
   const VehicleParams p = space.apply(c.vehicle, {0.5, 1.0});
   EXPECT_NEAR(p.interaxle_shear_stiffness, 1e7, 1e-3);

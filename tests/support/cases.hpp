@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "input/catalog.hpp"
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 
 namespace truckopt::testing {
 
@@ -14,7 +14,10 @@ inline CurveEntryCase catalog_case(const std::string& name,
                                    const std::vector<std::string>& overrides = {}) {
   YAML::Node root = parse_yaml(catalog_yaml(name), name);
   for (const std::string& o : overrides) apply_override(root, o, name);
-  return read_case(root, name);
+  // The catalog's tables are built once for the whole test program (the worn case's
+  // profiles take a while to solve).
+  static ContactTableCache contacts;
+  return read_case(root, name, &contacts);
 }
 
 // Cylindrical wheels on flat rails: radius r0, zero contact angles and roll everywhere,

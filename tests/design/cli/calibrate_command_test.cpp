@@ -10,7 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_schema.hpp"
 #include "cli/synth_command.hpp"
 
 namespace truckopt {
@@ -56,7 +57,7 @@ TEST(CalibrateCommand, SynthThenCalibrateWritesTheFitAndTheCalibratedCase) {
   // calibrated.yaml is a case with the fitted value in it.
   const CurveEntryCase c = read_case(load_yaml_file((dir / "run" / "calibrated.yaml").string()), "calibrated.yaml");
   VehicleParams car = c.vehicle;
-  EXPECT_NEAR(vehicle_parameter("vehicle.secondary.centreplate_breakout")(car), fitted, 1e-9 * fitted);
+  EXPECT_NEAR(vehicle_parameter("vehicle.secondary.centreplate_breakout").get(car), fitted, 1e-9 * fitted);
 
   // A trace with an unknown channel: exit code 2.
   std::ofstream(dir / "synth" / "traces.csv") << "time [s],ws1_angle [rad]\n0,0\n";

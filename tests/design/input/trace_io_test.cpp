@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 
 namespace truckopt {
 namespace {

@@ -1,31 +1,20 @@
-// A curve-entry case read from YAML: vehicle, contact geometry, track, speed and the
-// integration settings, converted to SI and checked. Bad input throws ConfigError with
-// the file, line, key and what was expected; the CLI turns it into exit code 2.
+// A curve-entry case: vehicle, contact geometry, track, speed and the integration settings,
+// in SI, as the case reader (case_reader.hpp) produces it from YAML and the case writer
+// (case_writer.hpp) writes it back. The contact table is held by value, built from the
+// contact spec when the case is read (contact_source.hpp).
 #pragma once
 
-#include <functional>
-#include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
-#include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "contact/contact_table.hpp"
 #include "contact/placement.hpp"
 #include "freight_car.hpp"
 #include "analysis/simulation.hpp"
 #include "track.hpp"
-#include "input/units.hpp"
 #include "vehicle_params.hpp"
 
 namespace truckopt {
-
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // How the curve and the speed were specified, kept for reports.
 struct CurveSpec {
@@ -56,9 +45,6 @@ struct ContactSpec {
   double flange_contact_angle = ContactTable::kDefaultFlangeAngle;
 };
 
-// Builds the table a contact spec describes (throws ConfigError for unusable specs).
-ContactTableData build_contact_table(const ContactSpec& spec);
-
 struct CurveEntryCase {
   std::string name;
   VehicleParams vehicle;
@@ -75,24 +61,5 @@ struct CurveEntryCase {
   // The model this case describes.
   FreightCar make_car() const;
 };
-
-// Reads a YAML document. `source` names it in messages (a file path, or "<embedded
-// baseline>"). `overrides` are "dotted.key=value" strings applied before conversion.
-YAML::Node parse_yaml(const std::string& text, const std::string& source);
-YAML::Node load_yaml_file(const std::string& path);
-void apply_override(YAML::Node& root, const std::string& assignment, const std::string& source);
-CurveEntryCase read_case(const YAML::Node& root, const std::string& source);
-
-// A case from the command line: FILE (empty: the embedded baseline) with --set overrides.
-CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides);
-
-// The vehicle parameter at a case-file path such as "vehicle.interaxle.shear_stiffness"
-// (for design variables); throws ConfigError naming the path when there is none.
-std::function<double&(VehicleParams&)> vehicle_parameter(const std::string& path);
-// Its dimension, for reading bounds with units.
-Dimension vehicle_parameter_dimension(const std::string& path);
-
-// Every parameter actually used, in SI, as YAML.
-std::string resolved_yaml(const CurveEntryCase& c);
 
 }  // namespace truckopt

@@ -1,6 +1,7 @@
-// Reading a case (design/input/config.cpp): the catalog cases, derived speed and curve values,
+// Reading a case (design/input/case_reader.cpp): the catalog cases, derived speed and curve values,
 // and clear errors for bad input, from the library and from the command line.
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_writer.hpp"
 
 #include <gtest/gtest.h>
 

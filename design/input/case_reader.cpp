@@ -1,0 +1,205 @@
+#include "input/case_reader.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "input/case_schema.hpp"
+#include "input/catalog.hpp"
+#include "input/profile_table.hpp"
+#include "input/units.hpp"
+#include "input/yaml_section.hpp"
+
+namespace truckopt {
+namespace {
+
+// Reads the keys of `group` (case_schema.hpp) from `s` into `c`.
+void read_keys(Section& s, const std::string& group, CurveEntryCase& c) {
+  for (const CaseKey& k : case_keys()) {
+    if (group != k.group) continue;
+    switch (k.kind) {
+      case KeyKind::quantity:
+        k.set_number(c, k.required ? s.quantity(k.key, k.dimension, k.domain)
+                                   : s.quantity_or(k.key, k.dimension, k.domain, k.number(c)));
+        break;
+      case KeyKind::whole_number:
+        k.set_number(c, s.whole_number_or(k.key, k.lower, k.upper, static_cast<int>(k.number(c))));
+        break;
+      case KeyKind::choice:
+        if (s.has(k.key) && !k.set_choice(c, s.text(k.key))) s.fail(k.key, s.raw(k.key), k.expected);
+        break;
+    }
+  }
+}
+
+VehicleParams read_vehicle(Section v) {
+  VehicleParams p;
+  for (const char* name : kVehicleSections) {
+    Section s = v.child(name);
+    SecondaryVariant secondary = SecondaryVariant::any;
+    if (std::string(name) == "secondary") {
+      const std::string type = s.text("type");
+      if (type != "viscous" && type != "coulomb")
+        s.fail("type", s.raw("type"), "expected 'viscous' or 'coulomb'");
+      secondary = type == "coulomb" ? SecondaryVariant::coulomb : SecondaryVariant::viscous;
+    }
+    for (const VehicleParameter& f : vehicle_parameters())
+      if (name == std::string(f.section) && f.applies_to(secondary))
+        f.set(p, s.quantity(f.key, f.dimension, f.domain));
+    if (std::string(name) == "wheel_rail" && p.rail_lateral_damping > 0.0 &&
+        !(p.rail_lateral_stiffness > 0.0))
+      s.fail("rail_lateral_damping", s.raw("rail_lateral_damping"),
+             "needs a positive rail_lateral_stiffness (zero stiffness means rigid rails)");
+    s.finish();
+  }
+  v.finish();
+  return p;
+}
+
+void read_contact(Section s, const std::string& base_dir, CurveEntryCase& cc) {
+  ContactSpec& c = cc.contact;
+  c.type = s.text("type");
+  read_keys(s, "contact", cc);
+  if (c.type == "table") {
+    std::string f = s.text("file");
+    if (!f.empty() && f[0] != '/' && !base_dir.empty()) f = base_dir + "/" + f;
+    c.file = f;
+  } else if (c.type == "new_freight_wheel") {
+    read_keys(s, "contact.new_freight_wheel", cc);
+    read_keys(s, "contact.grid", cc);
+    if (!(c.flange_angle < 1.5))
+      s.fail("flange_angle", s.raw("flange_angle"), "must be below 86 degrees");
+  } else if (c.type == "profiles") {
+    c.profiles_dir = s.text_or("profiles_dir", "");
+    c.wheel_file = s.text("wheel");
+    c.rail_file = s.text("rail");
+    c.rail_gauge_side = s.text_or("rail_gauge_side", c.rail_gauge_side);
+    c.wheel_flange_back = s.optional_quantity("wheel_flange_back", dim::length, Bound::any);
+    if (c.rail_gauge_side != "negative" && c.rail_gauge_side != "positive")
+      s.fail("rail_gauge_side", s.raw("rail_gauge_side"), "expected negative or positive");
+    c.placement_preset = s.text_or("placement", c.placement_preset);
+    try {
+      c.placement = placement_preset(c.placement_preset);
+    } catch (const std::invalid_argument& e) {
+      s.fail("placement", s.raw("placement"), e.what());
+    }
+    read_keys(s, "contact.placement", cc);
+    std::string why;
+    if (!c.placement.IsValid(&why))
+      s.fail("placement", s.has("placement") ? s.raw("placement") : YAML::Node(), why);
+    read_keys(s, "contact.grid", cc);
+  } else {
+    s.fail("type", s.raw("type"), "expected 'new_freight_wheel', 'profiles' or 'table'");
+  }
+  s.finish();
+}
+
+// track: the three lengths, then the curve as degree_of_curve or radius, and the
+// superelevation if given (the speed may decide it). Returns the curvature.
+double read_track(Section& tr, CurveEntryCase& c, std::optional<double>& superelevation) {
+  read_keys(tr, "track", c);
+  const bool by_degree = tr.has("degree_of_curve"), by_radius = tr.has("radius");
+  if (by_degree && by_radius)
+    tr.fail("radius", tr.raw("radius"), "give either degree_of_curve or radius, not both");
+  double curvature = 0.0;
+  if (by_degree) {
+    c.curve.degree_of_curve = tr.quantity("degree_of_curve", dim::none, Bound::non_negative);
+    if (!(c.curve.degree_of_curve < M_PI))
+      tr.fail("degree_of_curve", tr.raw("degree_of_curve"), "must be below 180 degrees");
+    curvature = curvature_from_degree_of_curve(c.curve.degree_of_curve);
+  } else if (by_radius) {
+    curvature = 1.0 / tr.quantity("radius", dim::length, Bound::positive);
+    c.curve.degree_of_curve = degree_of_curve_from_curvature(curvature);
+  }
+  c.curve.radius = curvature > 0 ? 1.0 / curvature : INFINITY;
+  superelevation = tr.optional_quantity("superelevation", dim::none, Bound::any);
+  tr.finish();
+  return curvature;
+}
+
+// run.speed and run.cant_deficiency with the track's superelevation (eq. 2.12): two of
+// speed, superelevation and cant deficiency given, the third follows.
+void read_speed(Section& run, double curvature, const std::optional<double>& superelevation,
+                CurveEntryCase& c) {
+  const std::optional<double> cant = run.optional_quantity("cant_deficiency", dim::none, Bound::any);
+  const YAML::Node speed_node = run.raw("speed");
+  const bool balance = speed_node.IsScalar() && speed_node.Scalar() == "balance";
+  if (balance) {
+    if (!superelevation)
+      run.fail("speed", speed_node, "'balance' needs track.superelevation");
+    if (!(curvature > 0.0)) run.fail("speed", speed_node, "'balance' needs a curve");
+    const double phi = *superelevation + cant.value_or(0.0);
+    if (!(phi > 0.0)) run.fail("speed", speed_node, "no balancing speed for this superelevation");
+    c.run.speed = balancing_speed(curvature, phi);
+    c.curve.superelevation = *superelevation;
+  } else {
+    c.run.speed = run.quantity("speed", dim::speed, Bound::positive);
+    if (superelevation && cant)
+      run.fail("cant_deficiency", run.raw("cant_deficiency"),
+               "over-determined: with a given speed and track.superelevation the cant "
+               "deficiency follows; remove one");
+    c.curve.superelevation = superelevation ? *superelevation
+                                            : cant_deficiency(c.run.speed, curvature, cant.value_or(0.0));
+  }
+  c.curve.cant_deficiency = cant_deficiency(c.run.speed, curvature, c.curve.superelevation);
+  c.curve.balancing_speed = balancing_speed(curvature, c.curve.superelevation);
+}
+
+}  // namespace
+
+CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source, ContactTableCache* cache) {
+  CurveEntryCase c;
+  std::string base_dir;
+  const auto slash = source.find_last_of('/');
+  if (slash != std::string::npos) base_dir = source.substr(0, slash);
+  Section root(root_node, "", source);
+  c.name = root.text_or("name", "curve entry");
+  c.vehicle = read_vehicle(root.child("vehicle"));
+  read_contact(root.child("contact"), base_dir, c);
+
+  Section tr = root.child("track");
+  std::optional<double> superelevation;
+  const double curvature = read_track(tr, c, superelevation);
+
+  Section run = root.child("run");
+  read_speed(run, curvature, superelevation, c);
+  c.track.curvature = curvature;
+  c.track.superelevation = c.curve.superelevation;
+  {
+    std::string why;
+    if (!c.track.IsValid(&why)) throw ConfigError(where(source, root_node["track"]) + ": track: " + why);
+  }
+  c.run.carbody_start_position = carbody_start_position(c.vehicle.half_truck_spacing);
+  read_keys(run, "run", c);
+  run.finish();
+
+  if (root.has("initial")) {
+    Section ini = root.child("initial");
+    const YAML::Node st = ini.raw("state");
+    if (!st.IsSequence() || st.size() != static_cast<std::size_t>(kStateCount))
+      ini.fail("state", st, "expected a list of 46 numbers in SI (the Appendix C order)");
+    c.initial = State::Zero();
+    for (int k = 0; k < kStateCount; ++k) {
+      try {
+        (*c.initial)[k] = st[k].as<double>();
+      } catch (const YAML::Exception&) {
+        ini.fail("state", st[k], "expected a number");
+      }
+    }
+    ini.finish();
+  }
+  root.finish();
+
+  std::string why;
+  if (!c.vehicle.IsValid(&why)) throw ConfigError(source + ": vehicle: " + why);
+  c.contact_table = contact_table_for(c.contact, cache);
+  return c;
+}
+
+CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides) {
+  const std::string source = file.empty() ? "<embedded baseline>" : file;
+  YAML::Node root = file.empty() ? parse_yaml(catalog_yaml("baseline"), source) : load_yaml_file(file);
+  for (const std::string& o : overrides) apply_override(root, o, source);
+  return read_case(root, source);
+}
+
+}  // namespace truckopt

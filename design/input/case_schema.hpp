@@ -1,0 +1,57 @@
+// The keys of a case file, as data: every key that maps to one value of a CurveEntryCase,
+// with its group (the section it sits in), kind, dimension and domain (or accepted values),
+// whether it must be given, and how to read and set the value. The case reader
+// (case_reader.hpp) and the case writer (case_writer.hpp) both walk this one table, so a
+// key is read and written from the same entry. The vehicle section's keys are the model's
+// parameter descriptors (model/vehicle_parameters.hpp).
+//
+// Keys whose value follows from several keys are not in the table; the reader and writer
+// handle them: name; track.degree_of_curve | track.radius and track.superelevation;
+// run.speed (a speed or "balance") and run.cant_deficiency; contact.type and the contact
+// keys that are text (file, profiles_dir, wheel, rail, rail_gauge_side, placement,
+// wheel_flange_back); initial.state.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "input/case.hpp"
+#include "quantity.hpp"
+#include "vehicle_parameters.hpp"
+
+namespace truckopt {
+
+enum class KeyKind {
+  quantity,      // a number in SI or "number unit", in `domain`
+  whole_number,  // a whole number from `lower` to `upper`
+  choice,        // a text among fixed values (`expected` says which)
+};
+
+struct CaseKey {
+  // Where the key sits: "track", "run", "contact" (every contact type), or a group of
+  // keys of the contact section read together: "contact.new_freight_wheel" (the analytic
+  // wheel and rail), "contact.placement" (profiles: overrides of the placement preset),
+  // "contact.grid" (the table's step and half range, for new_freight_wheel and profiles).
+  const char* group;
+  const char* key;
+  KeyKind kind;
+  bool required;           // false: an absent key keeps the case's default
+  Dimension dimension;     // quantity
+  Domain domain;           // quantity
+  int lower, upper;        // whole_number
+  const char* expected;    // choice: the message for a value not accepted
+  double (*number)(const CurveEntryCase&);  // quantity and whole_number
+  void (*set_number)(CurveEntryCase&, double);
+  std::string (*choice)(const CurveEntryCase&);  // choice
+  bool (*set_choice)(CurveEntryCase&, const std::string&);  // false: not an accepted value
+};
+
+// Every key of the table, group by group, in the order a case file lists them.
+const std::vector<CaseKey>& case_keys();
+
+// The vehicle parameter at a case-file path such as "vehicle.interaxle.shear_stiffness"
+// (for design variables and calibration parameters); throws ConfigError naming the path
+// when there is none.
+const VehicleParameter& vehicle_parameter(const std::string& path);
+
+}  // namespace truckopt

@@ -1,0 +1,91 @@
+#include "input/case_writer.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "input/case_schema.hpp"
+
+namespace truckopt {
+namespace {
+
+// Writes the keys of `group` (case_schema.hpp) of `c`.
+void write_keys(YAML::Emitter& e, const std::string& group, const CurveEntryCase& c) {
+  for (const CaseKey& k : case_keys()) {
+    if (group != k.group) continue;
+    e << YAML::Key << k.key << YAML::Value;
+    if (k.kind == KeyKind::choice)
+      e << k.choice(c);
+    else
+      e << k.number(c);
+  }
+}
+
+void write_vehicle(YAML::Emitter& e, const VehicleParams& p) {
+  const SecondaryVariant secondary = secondary_variant(p);
+  e << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap;
+  for (const char* name : kVehicleSections) {
+    e << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    if (std::string(name) == "secondary")
+      e << YAML::Key << "type" << YAML::Value
+        << (secondary == SecondaryVariant::coulomb ? "coulomb" : "viscous");
+    for (const VehicleParameter& f : vehicle_parameters())
+      if (name == std::string(f.section) && f.applies_to(secondary))
+        e << YAML::Key << f.key << YAML::Value << f.get(p);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+}
+
+void write_contact(YAML::Emitter& e, const CurveEntryCase& c) {
+  const ContactSpec& cs = c.contact;
+  e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << cs.type;
+  write_keys(e, "contact", c);
+  if (cs.type == "table") {
+    e << YAML::Key << "file" << YAML::Value << cs.file;
+  } else if (cs.type == "profiles") {
+    e << YAML::Key << "profiles_dir" << YAML::Value << cs.profiles_dir;
+    e << YAML::Key << "wheel" << YAML::Value << cs.wheel_file;
+    e << YAML::Key << "rail" << YAML::Value << cs.rail_file;
+    e << YAML::Key << "rail_gauge_side" << YAML::Value << cs.rail_gauge_side;
+    if (cs.wheel_flange_back) e << YAML::Key << "wheel_flange_back" << YAML::Value << *cs.wheel_flange_back;
+    e << YAML::Key << "placement" << YAML::Value << cs.placement_preset;
+    write_keys(e, "contact.placement", c);
+    write_keys(e, "contact.grid", c);
+  } else {
+    write_keys(e, "contact.new_freight_wheel", c);
+    write_keys(e, "contact.grid", c);
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string resolved_yaml(const CurveEntryCase& c) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(10);
+  e << YAML::Comment("Every parameter of this run, in SI units; this file can be run again.");
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << c.name;
+  write_vehicle(e, c.vehicle);
+  write_contact(e, c);
+
+  e << YAML::Key << "track" << YAML::Value << YAML::BeginMap;
+  write_keys(e, "track", c);
+  if (c.track.curvature > 0) e << YAML::Key << "radius" << YAML::Value << 1.0 / c.track.curvature;
+  e << YAML::Key << "superelevation" << YAML::Value << c.track.superelevation;
+  e << YAML::EndMap;
+  e << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "speed" << YAML::Value << c.run.speed;
+  write_keys(e, "run", c);
+  e << YAML::EndMap;
+  if (c.initial) {
+    e << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "state" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int k = 0; k < kStateCount; ++k) e << (*c.initial)[k];
+    e << YAML::EndSeq << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace truckopt
