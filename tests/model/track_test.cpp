@@ -325,5 +325,38 @@ TEST(TrackLayoutValidation, InvalidLayoutsThrow) {
   EXPECT_NO_THROW(Track{reference_layout()});
 }
 
+// Balance on R = 300 m with phi = 0.05 rad, by hand: v = sqrt(g R phi) =
+// sqrt(9.80665 * 300 * 0.05) = sqrt(147.09975) = 12.1284686 m/s. The exact balance
+// v = sqrt(g R tan(phi)) = 12.1335 m/s; the thesis's small-angle form (eq. 2.12) is 0.04 %
+// below it at this cant.
+TEST(TrackBalance, BalancingSpeedIsTheSmallAngleRootOfGRPhi) {
+  EXPECT_NEAR(balancing_speed(1.0 / 300.0, 0.05), 12.1284686, 1e-7);
+  const double exact = std::sqrt(kGravity * 300.0 * std::tan(0.05));
+  EXPECT_NEAR(balancing_speed(1.0 / 300.0, 0.05), exact, 5e-4 * exact);
+  EXPECT_EQ(balancing_speed(0.0, 0.05), 0.0);         // tangent track: no balance
+  EXPECT_EQ(balancing_speed(1.0 / 300.0, -0.01), 0.0);  // nor for a negative cant
+}
+
+TEST(TrackBalance, CantDeficiencyVanishesAtTheBalancingSpeed) {
+  const double v = balancing_speed(1.0 / 300.0, 0.05);
+  EXPECT_NEAR(cant_deficiency(v, 1.0 / 300.0, 0.05), 0.0, 1e-15);
+  // 20 m/s on 300 m: V^2 rho / g = 400 / (300 g) = 0.135962 rad of equilibrium cant.
+  EXPECT_NEAR(equilibrium_cant(20.0, 1.0 / 300.0), 400.0 / (300.0 * 9.80665), 1e-15);
+  EXPECT_NEAR(cant_deficiency(20.0, 1.0 / 300.0, 0.05), 400.0 / (300.0 * 9.80665) - 0.05, 1e-15);
+}
+
+TEST(TrackBalance, DegreeOfCurveIsTheHundredFootChordAngle) {
+  // 2.5 degrees: R = 50 ft / sin(1.25 deg) = 15.24 m / 0.0218149 = 698.6056 m.
+  const double degree = 2.5 * M_PI / 180.0;
+  EXPECT_NEAR(1.0 / curvature_from_degree_of_curve(degree), 698.6055611, 1e-6);
+  EXPECT_NEAR(degree_of_curve_from_curvature(curvature_from_degree_of_curve(degree)), degree, 1e-15);
+  EXPECT_NEAR(degree_of_curve_from_curvature(1.0), M_PI, 1e-15);  // tighter than the chord: capped
+}
+
+TEST(TrackBalance, LeadTruckStartsAtTheOrigin) {
+  // The carbody centre is L behind the lead truck centre (SUBROUTINE CURVE).
+  EXPECT_EQ(carbody_start_position(5.0), -5.0);
+}
+
 }  // namespace
 }  // namespace truckopt
