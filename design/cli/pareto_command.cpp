@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "input/config.hpp"
+#include "input/case_reader.hpp"
 #include "output/evaluation_db.hpp"
 #include "mpi_evaluation.hpp"
 #include "pagmo_solver.hpp"
