@@ -2,66 +2,20 @@
 
 #include <cmath>
 
+#include "vehicle_parameters.hpp"
+
 namespace truckopt {
 
 bool VehicleParams::IsValid(std::string* why) const {
-  struct Check {
-    const char* name;
-    double value;
-    bool strictly_positive;
-  };
-  const Check checks[] = {
-      {"wheelset_mass", wheelset_mass, true},
-      {"wheelset_spin_inertia", wheelset_spin_inertia, true},
-      {"wheelset_yaw_inertia", wheelset_yaw_inertia, true},
-      {"sideframe_mass", sideframe_mass, true},
-      {"sideframe_yaw_inertia", sideframe_yaw_inertia, true},
-      {"bolster_mass", bolster_mass, true},
-      {"bolster_roll_inertia", bolster_roll_inertia, true},
-      {"bolster_yaw_inertia", bolster_yaw_inertia, true},
-      {"carbody_mass", carbody_mass, true},
-      {"carbody_roll_inertia", carbody_roll_inertia, true},
-      {"carbody_yaw_inertia", carbody_yaw_inertia, true},
-      {"half_contact_spacing", half_contact_spacing, true},
-      {"half_wheelbase", half_wheelbase, true},
-      {"half_sideframe_spacing", half_sideframe_spacing, true},
-      {"half_truck_spacing", half_truck_spacing, true},
-      {"sideframe_cg_height", sideframe_cg_height, false},
-      {"bolster_cg_height", bolster_cg_height, false},
-      {"carbody_cg_height", carbody_cg_height, false},
-      {"hinge_height", hinge_height, false},
-      {"primary_longitudinal.stiffness", primary_longitudinal.stiffness, false},
-      {"primary_longitudinal.damping", primary_longitudinal.damping, false},
-      {"primary_lateral.stiffness", primary_lateral.stiffness, false},
-      {"primary_lateral.damping", primary_lateral.damping, false},
-      {"interaxle_shear_stiffness", interaxle_shear_stiffness, false},
-      {"interaxle_bending_stiffness", interaxle_bending_stiffness, false},
-      {"secondary_lateral.stiffness", secondary_lateral.stiffness, false},
-      {"secondary_lateral.damping", secondary_lateral.damping, false},
-      {"secondary_lateral.breakout", secondary_lateral.breakout, false},
-      {"secondary_vertical.stiffness", secondary_vertical.stiffness, false},
-      {"secondary_vertical.damping", secondary_vertical.damping, false},
-      {"secondary_vertical.breakout", secondary_vertical.breakout, false},
-      {"warp.stiffness", warp.stiffness, false},
-      {"warp.damping", warp.damping, false},
-      {"warp.breakout", warp.breakout, false},
-      {"centreplate.stiffness", centreplate.stiffness, false},
-      {"centreplate.damping", centreplate.damping, false},
-      {"centreplate.breakout", centreplate.breakout, false},
-      {"creep.lateral", creep.lateral, false},
-      {"creep.lateral_spin", creep.lateral_spin, false},
-      {"creep.spin", creep.spin, false},
-      {"creep.longitudinal", creep.longitudinal, false},
-      {"friction_coefficient", friction_coefficient, false},
-      {"rail_lateral_stiffness", rail_lateral_stiffness, false},
-      {"rail_lateral_damping", rail_lateral_damping, false},
-  };
-  for (const Check& c : checks) {
-    const bool ok = std::isfinite(c.value) && (c.strictly_positive ? c.value > 0 : c.value >= 0);
-    if (!ok) {
-      if (why)
-        *why = std::string(c.name) + " = " + std::to_string(c.value) + " must be " +
-               (c.strictly_positive ? "positive" : "non-negative");
+  // Each parameter in its physical domain (the descriptors of vehicle_parameters.hpp); one
+  // the car's secondary variant does not use (a viscous damping on a friction truck) must
+  // still be finite and not negative, as it is read and written with the case.
+  const SecondaryVariant variant = secondary_variant(*this);
+  for (const VehicleParameter& p : vehicle_parameters()) {
+    const Domain domain = p.applies_to(variant) ? p.domain : Domain::non_negative;
+    const double value = p.get(*this);
+    if (!std::isfinite(value) || !domain.contains(value)) {
+      if (why) *why = p.path() + " = " + std::to_string(value) + " " + domain.requirement();
       return false;
     }
   }
