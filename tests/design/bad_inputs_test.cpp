@@ -14,6 +14,7 @@
 #include "cli/simulate_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "input/trace_io.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -78,7 +79,8 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
   std::size_t listed = 0;
   for (const auto& e : fs::directory_iterator("tests/data/bad")) listed += e.path().filename() != "MANIFEST";
   EXPECT_EQ(listed, corpus.size()) << "every file of tests/data/bad is in MANIFEST";
-  const fs::path out = fs::temp_directory_path() / "truckopt_bad_input";
+  const testing::TempFolder dir;
+  const fs::path out = dir / "out";
   for (const BadInput& b : corpus) {
     SCOPED_TRACE(b.file);
     if (b.file.rfind("profile-", 0) == 0 && !fs::exists("../shared/data/profiles")) continue;
@@ -90,7 +92,6 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
     EXPECT_NE(err.find(b.expected), std::string::npos) << "expected: " << b.expected << "\n got: " << err;
     EXPECT_FALSE(fs::exists(out)) << "an output folder was left behind";
   }
-  fs::remove_all(out);
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ TEST_P(ThesisStudy, ReproducesItsCommittedNumbers) {
   const std::string name = GetParam();
   const fs::path committed = fs::path("results/thesis") / name / "summary.json";
   ASSERT_TRUE(fs::exists(committed)) << committed;
-  const fs::path out = fs::temp_directory_path() / ("truckopt_thesis_" + name);
-  fs::remove_all(out);
+  const testing::TempFolder dir;
+  const fs::path out = dir / "study";
   StudyArgs a;
   a.study = "design/studies/" + name + ".yaml";
   a.out = out.string();
@@ -47,7 +47,6 @@ TEST_P(ThesisStudy, ReproducesItsCommittedNumbers) {
       EXPECT_NEAR(y, x, 1e-6 * std::max(1.0, std::abs(x))) << w["label"] << ": " << metric;
     }
   }
-  fs::remove_all(out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapter3, ThesisStudy,

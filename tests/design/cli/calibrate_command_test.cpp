@@ -12,6 +12,7 @@
 
 #include "input/config.hpp"
 #include "cli/synth_command.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -30,9 +31,7 @@ fit: {loss: cauchy, loss_scale: 3, max_iterations: 4}
 )";
 
 TEST(CalibrateCommand, SynthThenCalibrateWritesTheFitAndTheCalibratedCase) {
-  const fs::path dir = fs::temp_directory_path() / "truckopt_calibrate_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::TempFolder dir;
   SynthArgs s;
   s.file = "design/catalog/coulomb.yaml";
   s.overrides = {"run.integrator=rk4", "run.duration=2 s"};
@@ -60,7 +59,6 @@ TEST(CalibrateCommand, SynthThenCalibrateWritesTheFitAndTheCalibratedCase) {
 
   // A trace with an unknown channel: exit code 2.
   std::ofstream(dir / "synth" / "traces.csv") << "time [s],ws1_angle [rad]\n0,0\n";
-  fs::remove_all(dir / "bad");
   a.out = (dir / "bad").string();
   EXPECT_EQ(run_calibrate(a), 2);
   EXPECT_FALSE(fs::exists(dir / "bad"));

@@ -12,6 +12,7 @@
 #include "contact/conicity.hpp"
 #include "input/profile_table.hpp"
 #include "support/cases.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -72,8 +73,8 @@ TEST(ProfileTable, WornNorthAmericanPairRunsInACase) {
 
 TEST(ContactCommand, WritesTableSummaryAndConicity) {
   REQUIRE_PROFILES();
-  const auto out = std::filesystem::temp_directory_path() / "truckopt_contact_test";
-  std::filesystem::remove_all(out);
+  const testing::TempFolder dir;
+  const auto out = dir / "contact";
   ContactArgs a;
   a.wheel = kProfiles + "MBench_S1002_v3.prw";
   a.rail = kProfiles + "uic60_true.prr";
@@ -94,8 +95,7 @@ TEST(ContactCommand, WritesTableSummaryAndConicity) {
 }
 
 TEST(ContactCommand, BrokenProfileExitsWithCodeTwo) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_contact_test_bad";
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string bad = (dir / "bad.csv").string();
   {
     std::ofstream f(bad);

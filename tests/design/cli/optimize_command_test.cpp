@@ -32,9 +32,7 @@ solver: {algorithm: bobyqa, max_evaluations: 6, seed: 1}
 )";
 
 TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_optimize_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string study = (dir / "study.yaml").string();
   std::ofstream(study) << kStudy;
   OptimizeArgs a;
@@ -69,9 +67,7 @@ TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
 TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
   if (!std::filesystem::exists("../shared/data/profiles/worn_high_mileage.prw"))
     GTEST_SKIP() << "no profiles at ../shared/data/profiles";
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_optimize_worn";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   std::string text = kStudy;
   text.replace(text.find("    set: {run.integrator"), 8, "    base: worn\n    set:");
   text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
@@ -87,8 +83,7 @@ TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
 }
 
 TEST(OptimizeCommand, UnknownParameterPathExitsWithCodeTwo) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_optimize_bad";
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string study = (dir / "study.yaml").string();
   std::string text = kStudy;
   text.replace(text.find("vehicle.interaxle.shear_stiffness"), 33, "vehicle.interaxle.shear_stifness");
@@ -100,8 +95,7 @@ TEST(OptimizeCommand, UnknownParameterPathExitsWithCodeTwo) {
 }
 
 TEST(OptimizeCommand, UnknownStudyKeyIsRejectedWithItsLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_optimize_key";
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string study = (dir / "study.yaml").string();
   std::string text = kStudy;
   text.replace(text.find("solver:"), 7, "solvr:");

@@ -32,8 +32,7 @@ double simulated_wear(const std::string& file, const fs::path& out, const std::v
 }
 
 TEST(ParetoCommand, FrontKneeAndResume) {
-  const fs::path dir = fs::temp_directory_path() / "truckopt_pareto_test";
-  fs::remove_all(dir);
+  const testing::TempFolder dir;
   ParetoArgs a;
   a.study = "tests/data/pareto_small.yaml";
   a.out = (dir / "run").string();
@@ -69,9 +68,7 @@ TEST(ParetoCommand, FrontKneeAndResume) {
 }
 
 TEST(ParetoCommand, RefusesBadStudiesWithExitCode2) {
-  const fs::path dir = fs::temp_directory_path() / "truckopt_pareto_bad";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string good = read_text("tests/data/pareto_small.yaml");
   const std::vector<std::pair<std::string, std::string>> edits = {
       {"objectives: [critical_speed, wear_work]", "objectives: [critical_speed]"},

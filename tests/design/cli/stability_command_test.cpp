@@ -8,12 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
+
 namespace truckopt {
 namespace {
 
 TEST(StabilityCommand, LinearRunWritesCriticalSpeedAndEigenvalues) {
-  const auto out = std::filesystem::temp_directory_path() / "truckopt_stability_test";
-  std::filesystem::remove_all(out);
+  const testing::TempFolder dir;
+  const auto out = dir / "stability";
   StabilityArgs a;
   a.out = out.string();
   a.speeds = "10:50:5";
@@ -36,9 +38,10 @@ TEST(StabilityCommand, LinearRunWritesCriticalSpeedAndEigenvalues) {
 }
 
 TEST(StabilityCommand, BadSpeedRangeExitsWithCodeTwo) {
+  const testing::TempFolder dir;
   StabilityArgs a;
   a.speeds = "50:10:5";
-  a.out = (std::filesystem::temp_directory_path() / "truckopt_stability_bad").string();
+  a.out = (dir / "stability").string();
   EXPECT_EQ(run_stability(a), 2);
   a.speeds = "10:50:5";
   a.method = "guess";

@@ -22,9 +22,7 @@ using testing::read_text;
 
 namespace fs = std::filesystem;
 
-fs::path write_study(const std::string& name, const std::string& yaml) {
-  const fs::path dir = fs::temp_directory_path() / "truckopt_sweep_test";
-  fs::create_directories(dir);
+fs::path write_study(const testing::TempFolder& dir, const std::string& name, const std::string& yaml) {
   const fs::path p = dir / name;
   std::ofstream(p) << yaml;
   return p;
@@ -46,10 +44,10 @@ threads: 2
 )";
 
 TEST(SweepCommand, GridRunsEveryCombinationAsSimulateWould) {
-  const fs::path out = fs::temp_directory_path() / "truckopt_sweep_test" / "grid";
-  fs::remove_all(out);
+  const testing::TempFolder dir;
+  const fs::path out = dir / "grid";
   StudyArgs a;
-  a.study = write_study("grid.yaml", kGrid).string();
+  a.study = write_study(dir, "grid.yaml", kGrid).string();
   a.out = out.string();
   a.no_figures = true;
   ASSERT_EQ(run_sweep(a), 0);
@@ -67,7 +65,6 @@ TEST(SweepCommand, GridRunsEveryCombinationAsSimulateWould) {
                    "run.speed=50 ft/s"};
   sim.out = (out.parent_path() / "simulate").string();
   sim.no_figures = true;
-  fs::remove_all(sim.out);
   ASSERT_EQ(run_simulate(sim), 0);
   const double wear = read_json(fs::path(sim.out) / "summary.json")["total_wear_work_J"].get<double>();
   EXPECT_DOUBLE_EQ(s["points"][3]["metrics"]["total_wear_work_J"].get<double>(), wear);
@@ -79,10 +76,10 @@ TEST(SweepCommand, GridRunsEveryCombinationAsSimulateWould) {
 }
 
 TEST(SweepCommand, ListZipsItsValues) {
-  const fs::path out = fs::temp_directory_path() / "truckopt_sweep_test" / "list";
-  fs::remove_all(out);
+  const testing::TempFolder dir;
+  const fs::path out = dir / "list";
   StudyArgs a;
-  a.study = write_study("list.yaml", R"(name: two cases
+  a.study = write_study(dir, "list.yaml", R"(name: two cases
 set: {run.duration: "1 s", run.output_interval: "10 ms"}
 list:
   base: [baseline, radial]
@@ -97,6 +94,7 @@ list:
 }
 
 struct BadStudy {
+  const char* name;  // the test's name: what is wrong
   const char* yaml;
   const char* message;  // expected in the error
 };
@@ -104,10 +102,10 @@ struct BadStudy {
 class SweepCommandRefuses : public ::testing::TestWithParam<BadStudy> {};
 
 TEST_P(SweepCommandRefuses, WithFileLineAndKey) {
-  const fs::path out = fs::temp_directory_path() / "truckopt_sweep_test" / "bad";
-  fs::remove_all(out);
+  const testing::TempFolder dir;
+  const fs::path out = dir / "bad";
   StudyArgs a;
-  a.study = write_study("bad.yaml", GetParam().yaml).string();
+  a.study = write_study(dir, "bad.yaml", GetParam().yaml).string();
   a.out = out.string();
   a.no_figures = true;
   ::testing::internal::CaptureStderr();
@@ -121,17 +119,18 @@ TEST_P(SweepCommandRefuses, WithFileLineAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     Studies, SweepCommandRefuses,
     ::testing::Values(
-        BadStudy{"name: x\nlist: {run.speed: [\"40 ft/s\"]}\nthread: 2\n", "key 'thread': unknown key"},
-        BadStudy{"name: x\nlist: {run.speed: [\"40 ft/s\", \"45 ft/s\"], track.spiral_length: [\"0 ft\"]}\n",
+        BadStudy{"unknown_top_level_key", "name: x\nlist: {run.speed: [\"40 ft/s\"]}\nthread: 2\n", "key 'thread': unknown key"},
+        BadStudy{"list_of_unequal_lengths", "name: x\nlist: {run.speed: [\"40 ft/s\", \"45 ft/s\"], track.spiral_length: [\"0 ft\"]}\n",
                  "expected 2 values"},
-        BadStudy{"name: x\ngrid: {run.speed: [\"40 ft/s\"]}\nplots: [{x: run.speed, y: [wear]}]\n",
+        BadStudy{"unknown_metric", "name: x\ngrid: {run.speed: [\"40 ft/s\"]}\nplots: [{x: run.speed, y: [wear]}]\n",
                  "unknown metric"},
-        BadStudy{"name: x\ngrid: {run.speed: [\"40 ft/s\"]}\nkeep: [ws9_lateral]\n", "unknown channel"},
-        BadStudy{"name: x\ngrid: {run.speed: [\"fast ft/s\"]}\n", "speed=fast ft/s"},
-        BadStudy{"name: x\ngrid: {run.sped: [\"40 ft/s\"]}\n", "unknown key"},
-        BadStudy{"name: x\ngrid: {track.spiral_length: {from: 0, to: 300, count: 1, unit: ft}}\n",
+        BadStudy{"unknown_channel", "name: x\ngrid: {run.speed: [\"40 ft/s\"]}\nkeep: [ws9_lateral]\n", "unknown channel"},
+        BadStudy{"swept_value_not_a_number", "name: x\ngrid: {run.speed: [\"fast ft/s\"]}\n", "speed=fast ft/s"},
+        BadStudy{"unknown_swept_key", "name: x\ngrid: {run.sped: [\"40 ft/s\"]}\n", "unknown key"},
+        BadStudy{"range_count_below_two", "name: x\ngrid: {track.spiral_length: {from: 0, to: 300, count: 1, unit: ft}}\n",
                  "expected a whole number from 2 to 1000"},
-        BadStudy{"name: x\n", "expected one of 'grid' or 'list'"}));
+        BadStudy{"no_sweep", "name: x\n", "expected one of 'grid' or 'list'"}),
+    [](const ::testing::TestParamInfo<BadStudy>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace truckopt

@@ -13,6 +13,7 @@
 
 #include "input/catalog.hpp"
 #include "support/cases.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -139,9 +140,7 @@ struct CliResult {
   std::string err;
 };
 
-CliResult run_cli(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_cli_test";
-  std::filesystem::create_directories(dir);
+CliResult run_cli(const std::string& args, const testing::TempFolder& dir) {
   const std::string err_file = (dir / "stderr.txt").string();
   const std::string cmd = std::string(TRUCKOPT_EXE) + " " + args + " > /dev/null 2> " + err_file;
   const int status = std::system(cmd.c_str());
@@ -151,14 +150,13 @@ CliResult run_cli(const std::string& args) {
 }
 
 TEST(SimulateCommand, BadCaseFileExitsWithCodeTwoAndOneLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "truckopt_cli_test";
-  std::filesystem::create_directories(dir);
+  const testing::TempFolder dir;
   const std::string path = (dir / "bad.yaml").string();
   {
     std::ofstream out(path);
     out << baseline_with("half_truck_spacing: \"18.6 ft\"", "half_truck_spacing: \"18.6 kg\"");
   }
-  const CliResult r = run_cli("simulate " + path + " --out " + (dir / "out").string());
+  const CliResult r = run_cli("simulate " + path + " --out " + (dir / "out").string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(path + ":"), std::string::npos) << r.err;
@@ -167,7 +165,8 @@ TEST(SimulateCommand, BadCaseFileExitsWithCodeTwoAndOneLine) {
 }
 
 TEST(SimulateCommand, BadOverrideExitsWithCodeTwo) {
-  const CliResult r = run_cli("simulate --set run.speed=fast --out /tmp/truckopt_cli_test/o2");
+  const testing::TempFolder dir;
+  const CliResult r = run_cli("simulate --set run.speed=fast --out " + (dir / "o2").string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("run.speed"), std::string::npos) << r.err;
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -49,20 +50,17 @@ double y_at_height(const Profile& p, double y_start, double direction, double z)
   return std::nan("");
 }
 
-// A temporary file, removed when the test ends.
+// A temporary file in a folder of its own, removed when the test ends.
 class TempFile {
  public:
-  TempFile(const std::string& extension, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = (fs::temp_directory_path() /
-             (std::string("truckopt_") + info->test_suite_name() + "_" + info->name() + extension))
-                .string();
+  TempFile(const std::string& extension, const std::string& text)
+      : path_((folder_ / ("profile" + extension)).string()) {
     std::ofstream(path_) << text;
   }
-  ~TempFile() { fs::remove(path_); }
   const std::string& path() const { return path_; }
 
  private:
+  testing::TempFolder folder_;
   std::string path_;
 };
 

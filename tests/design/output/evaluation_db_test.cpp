@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "nlopt_solver.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -24,14 +25,11 @@ struct Bowl : Problem {
   }
 };
 
-std::string fresh_db(const char* name) {
-  const auto p = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove(p);
-  return p.string();
-}
+std::string fresh_db(const testing::TempFolder& dir, const char* name) { return (dir / name).string(); }
 
 TEST(EvaluationDatabase, KeepsEveryEvaluationExactlyAcrossReopening) {
-  const std::string path = fresh_db("truckopt_eval_a.db");
+  const testing::TempFolder dir;
+  const std::string path = fresh_db(dir, "truckopt_eval_a.db");
   {
     EvaluationDatabase db(path);
     db.record({{0.1, 1.0 / 3.0}, {42.0, -1e-300}, 0.5, "one scenario"});
@@ -53,7 +51,8 @@ TEST(EvaluationDatabase, AnInterruptedRunResumesToTheSameResult) {
   Bowl full_problem;
   const OptimizeResult full = minimize_nlopt(full_problem, {0.9, 0.1}, o);
   // An interrupted one: stopped after 25 evaluations (as a kill would), then resumed.
-  const std::string path = fresh_db("truckopt_eval_b.db");
+  const testing::TempFolder dir;
+  const std::string path = fresh_db(dir, "truckopt_eval_b.db");
   {
     Bowl p;
     auto db = std::make_shared<EvaluationDatabase>(path);
