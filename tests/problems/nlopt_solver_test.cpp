@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 namespace truckopt {
 namespace {
@@ -60,7 +62,14 @@ INSTANTIATE_TEST_SUITE_P(AllAlgorithms, NloptOnBoundedQuadratic,
                          ::testing::Values(NloptAlgorithm::bobyqa, NloptAlgorithm::cobyla,
                                            NloptAlgorithm::sbplx, NloptAlgorithm::direct_l,
                                            NloptAlgorithm::crs2, NloptAlgorithm::isres,
-                                           NloptAlgorithm::mlsl));
+                                           NloptAlgorithm::mlsl),
+                         // Named by the algorithm ("direct_l"), not by its bytes.
+                         [](const ::testing::TestParamInfo<NloptAlgorithm>& info) {
+                           std::string name = to_string(info.param);
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 TEST(NloptConstrained, CobylaAndIsresSolveHs21) {
   for (NloptAlgorithm a : {NloptAlgorithm::cobyla, NloptAlgorithm::isres}) {
