@@ -1,50 +1,88 @@
-# GoogleTest suite: one executable built from every *_test.cpp under tests/, one test file
-# per source file it covers (tests/model/track_test.cpp covers model/track.cpp, ...).
+# GoogleTest suite: one executable per layer, each built from the *_test.cpp files of its
+# folder (one test file per source file it covers: tests/model/track_test.cpp covers
+# model/track.cpp) and linked to that layer's library only, so that a model test cannot
+# reach the design layer by accident. Labels (ctest -L): fast, slow, mpi, browser; see
+# tests/README.md.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB_RECURSE TRUCKOPT_TEST_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# The thesis cars in plain C++ (support/thesis_cars.cpp), for tests below design.
+add_library(truckopt_test_support STATIC support/thesis_cars.cpp)
+target_include_directories(truckopt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(truckopt_test_support PUBLIC truckopt_model)
 
-add_executable(truckopt_tests ${TRUCKOPT_TEST_SOURCES})
-target_link_libraries(truckopt_tests PRIVATE truckopt_model GTest::gtest_main)
-# Targets of the other folders, linked as soon as they exist.
-if(TARGET truckopt_objectives)
-  target_link_libraries(truckopt_tests PRIVATE truckopt_objectives)
-endif()
-if(TARGET truckopt_design)
-  target_link_libraries(truckopt_tests PRIVATE truckopt_design)
-endif()
+# truckopt_test_executable(NAME SOURCES files... LIBRARIES targets... [SLOW gtest-filter])
+# Tests matching SLOW (a --gtest_filter pattern list, "Suite.*:Other.Test") are labelled
+# slow, the others fast.
+function(truckopt_test_executable name)
+  cmake_parse_arguments(T "" "SLOW" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBRARIES} truckopt_test_support GTest::gtest_main)
+  set(common WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(T_SLOW)
+    gtest_discover_tests(${name} ${common} TEST_FILTER "-${T_SLOW}" PROPERTIES LABELS fast)
+    gtest_discover_tests(${name} ${common} TEST_FILTER "${T_SLOW}" PROPERTIES LABELS slow)
+  else()
+    gtest_discover_tests(${name} ${common} PROPERTIES LABELS fast)
+  endif()
+endfunction()
 
-gtest_discover_tests(truckopt_tests
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  DISCOVERY_TIMEOUT 60)
+file(GLOB_RECURSE MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp)
+file(GLOB_RECURSE OBJECTIVES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/objectives/*_test.cpp)
+file(GLOB_RECURSE PROBLEMS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/problems/*_test.cpp)
+file(GLOB_RECURSE DESIGN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/design/*_test.cpp)
+# The integrators' agreement and convergence on the baseline run are judged by the
+# curving metrics of objectives/ (peak flange force, angle of attack, wear work): that
+# model test builds with the objectives tests.
+set(MODEL_TESTS_NEEDING_OBJECTIVES ${CMAKE_CURRENT_SOURCE_DIR}/model/analysis/simulation_test.cpp)
+list(REMOVE_ITEM MODEL_TESTS ${MODEL_TESTS_NEEDING_OBJECTIVES})
+# Problems tests that still name vehicle parameters by their case-file path
+# (vehicle_parameter in design/input/config.hpp) build with the design tests until that
+# lookup lives in model/.
+set(PROBLEMS_TESTS_NEEDING_DESIGN
+    ${CMAKE_CURRENT_SOURCE_DIR}/problems/calibration_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/problems/curving_problem_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/problems/design_space_test.cpp)
+list(REMOVE_ITEM PROBLEMS_TESTS ${PROBLEMS_TESTS_NEEDING_DESIGN})
+
+# Slow: long simulations (the convergence studies of the baseline run), optimisation and
+# calibration runs, the thesis studies and the command-line runs of whole studies.
+truckopt_test_executable(truckopt_model_tests SOURCES ${MODEL_TESTS} LIBRARIES truckopt_model)
+truckopt_test_executable(truckopt_objectives_tests
+  SOURCES ${OBJECTIVES_TESTS} ${MODEL_TESTS_NEEDING_OBJECTIVES} LIBRARIES truckopt_objectives
+  SLOW "BaselineCurveEntry.*:CoulombCurveEntry.*")
+truckopt_test_executable(truckopt_problems_tests SOURCES ${PROBLEMS_TESTS} LIBRARIES truckopt_problems
+  SLOW "ParetoFront.PagmosZdtProblemsReach95PercentOfTheTrueHypervolume")
+truckopt_test_executable(truckopt_design_tests
+  SOURCES ${DESIGN_TESTS} ${PROBLEMS_TESTS_NEEDING_DESIGN} LIBRARIES truckopt_design
+  SLOW "Calibration.*:CalibrateCommand.*:ParetoCommand.*:OptimizeCommand.*:Chapter3/ThesisStudy.*")
 
 # The CLI tests run the real executable.
-if(TARGET truckopt)
-  add_dependencies(truckopt_tests truckopt)
-  target_compile_definitions(truckopt_tests PRIVATE TRUCKOPT_EXE="$<TARGET_FILE:truckopt>")
-endif()
-target_include_directories(truckopt_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(truckopt_design_tests truckopt)
+target_compile_definitions(truckopt_design_tests PRIVATE TRUCKOPT_EXE="$<TARGET_FILE:truckopt>")
 
-# The MPI backend across 1, 2 and 3 ranks (tests/mpi_fronts.sh).
+# The MPI backend across 1, 2 and 3 ranks (tests/mpi_fronts.sh). Three ranks at once:
+# PROCESSORS keeps ctest -j from starting more beside it than the machine has cores.
 find_program(MPIRUN mpirun)
-if(TARGET truckopt AND MPIRUN)
+if(MPIRUN)
   add_test(NAME MpiEvaluation.IdenticalFrontsFor1To3Ranks
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_fronts.sh $<TARGET_FILE:truckopt>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/pareto_small.yaml)
+  set_tests_properties(MpiEvaluation.IdenticalFrontsFor1To3Ranks PROPERTIES LABELS mpi PROCESSORS 3)
 endif()
 
 # report.html in headless Chromium (tests/report_chromium.sh).
 find_program(CHROMIUM chromium)
-if(TARGET truckopt AND CHROMIUM)
+if(CHROMIUM)
   add_test(NAME Report.OpensInHeadlessChromiumWithItsKeyNumbers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_chromium.sh $<TARGET_FILE:truckopt> ${CHROMIUM})
+  set_tests_properties(Report.OpensInHeadlessChromiumWithItsKeyNumbers PROPERTIES LABELS browser)
 endif()
 
 # A killed optimisation resumes with no finished evaluation lost (tests/kill_resume.sh).
 find_program(SQLITE3 sqlite3)
-if(TARGET truckopt AND SQLITE3)
+if(SQLITE3)
   add_test(NAME Durability.KilledOptimisationResumesWithNothingLost
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:truckopt>)
+  set_tests_properties(Durability.KilledOptimisationResumesWithNothingLost PROPERTIES LABELS slow)
 endif()

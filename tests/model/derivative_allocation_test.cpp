@@ -9,7 +9,7 @@
 #include <new>
 
 #include "analysis/simulation.hpp"
-#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace {
 std::atomic<bool> g_counting{false};
@@ -33,15 +33,16 @@ namespace truckopt {
 namespace {
 
 TEST(DerivativeAllocation, TheDerivativeFunctionAllocatesNothing) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const FreightCar car = c.make_car();
   Workspace ws;
   const State x0 = car.centred_equilibrium(ws);
   State dx;
   ASSERT_TRUE(car.derivatives(0.0, x0, dx, ws));  // warm up whatever is cached
   // A state in flange contact: the run at 1.6 s (the lead wheelset flanges from 1.37 s).
-  const CurveEntryCase shorter = testing::catalog_case("baseline", {"run.duration=1.6 s"});
-  const SimulationResult r = simulate(car, x0, shorter.simulation);
+  SimulationOptions shorter = c.simulation;
+  shorter.duration = 1.6;
+  const SimulationResult r = simulate(car, x0, shorter);
   ASSERT_EQ(r.status, RunStatus::ok);
   const State flanging = r.final_state;
   ASSERT_TRUE(car.derivatives(1.6, flanging, dx, ws));

@@ -7,7 +7,8 @@
 #include <random>
 
 #include "analysis/simulation.hpp"
-#include "support/cases.hpp"
+#include "support/tables.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 using namespace layout;
 
 // The model of a catalog case on tangent track (no curve at all).
-FreightCar tangent_car(const CurveEntryCase& c) {
+FreightCar tangent_car(const testing::ThesisCase& c) {
   TrackLayout t;
   t.tangent_length = 1000.0;
   return FreightCar(c.vehicle, Track(t), std::make_shared<const ContactTable>(c.contact_table),
@@ -30,7 +31,7 @@ SimulationOptions short_run(double duration) {
 }
 
 TEST(FreightCarTangent, CentredEquilibriumStaysAtRest) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const FreightCar car = tangent_car(c);
   Workspace ws;
   const State x0 = car.centred_equilibrium(ws);
@@ -69,7 +70,7 @@ State mirror(const State& x) {
 }
 
 TEST(FreightCarTangent, MirroredInitialConditionGivesMirroredResponse) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const FreightCar car = tangent_car(c);
   Workspace ws;
   State x0 = car.centred_equilibrium(ws);
@@ -91,8 +92,8 @@ TEST(FreightCarTangent, MirroredInitialConditionGivesMirroredResponse) {
 }
 
 // A vehicle with no suspension, no creep and cylindrical wheels: nothing acts laterally.
-CurveEntryCase free_vehicle() {
-  CurveEntryCase c = testing::catalog_case("baseline");
+testing::ThesisCase free_vehicle() {
+  testing::ThesisCase c = testing::baseline_case();
   VehicleParams& p = c.vehicle;
   for (ConnectionElement* e : {&p.primary_longitudinal, &p.primary_lateral, &p.secondary_lateral,
                                &p.secondary_vertical, &p.warp, &p.centreplate})
@@ -106,7 +107,7 @@ CurveEntryCase free_vehicle() {
 }
 
 TEST(FreightCarFreeMotion, BodiesMoveAtConstantVelocityWithoutCreepOrSuspension) {
-  const CurveEntryCase c = free_vehicle();
+  const testing::ThesisCase c = free_vehicle();
   const FreightCar car = tangent_car(c);
   State x0 = State::Zero();
   std::mt19937 rng(7);
@@ -187,7 +188,7 @@ State random_velocities(unsigned seed) {
 
 // Integrates in short pieces and checks the kinetic energy after each: with only dampers
 // or friction acting (no springs, no gravity moments), it may only fall.
-void expect_energy_never_grows(const CurveEntryCase& c) {
+void expect_energy_never_grows(const testing::ThesisCase& c) {
   const FreightCar car = tangent_car(c);
   SimulationOptions o = short_run(0.05);
   o.adaptive.relative_tolerance = 1e-10;
@@ -208,9 +209,9 @@ void expect_energy_never_grows(const CurveEntryCase& c) {
 }
 
 TEST(FreightCarEnergy, DampersOnlyDissipate) {
-  CurveEntryCase c = free_vehicle();
+  testing::ThesisCase c = free_vehicle();
   VehicleParams& p = c.vehicle;
-  const CurveEntryCase base = testing::catalog_case("baseline");
+  const testing::ThesisCase base = testing::baseline_case();
   p.primary_longitudinal.damping = 2e5;
   p.primary_lateral.damping = 2e5;
   p.secondary_lateral.damping = base.vehicle.secondary_lateral.damping;
@@ -223,8 +224,8 @@ TEST(FreightCarEnergy, DampersOnlyDissipate) {
 }
 
 TEST(FreightCarEnergy, CoulombFrictionOnlyDissipates) {
-  CurveEntryCase c = free_vehicle();
-  const CurveEntryCase fr = testing::catalog_case("coulomb");
+  testing::ThesisCase c = free_vehicle();
+  const testing::ThesisCase fr = testing::coulomb_case();
   VehicleParams& p = c.vehicle;
   for (auto [dst, src] : {std::pair{&p.secondary_lateral, &fr.vehicle.secondary_lateral},
                           std::pair{&p.secondary_vertical, &fr.vehicle.secondary_vertical},
@@ -242,7 +243,7 @@ TEST(FreightCarEnergy, CoulombFrictionOnlyDissipates) {
 // is a linear elastic system, so its stiffness in generalized coordinates, K = -M dA/dq,
 // must be symmetric. A sign error in any coupling of the equations breaks the symmetry.
 TEST(FreightCarStiffness, GeneralizedStiffnessIsSymmetric) {
-  CurveEntryCase c = testing::catalog_case("radial");
+  testing::ThesisCase c = testing::radial_case();
   c.vehicle.friction_coefficient = 0.0;
   c.vehicle.rail_lateral_stiffness = c.vehicle.rail_lateral_damping = 0.0;
   c.vehicle.carbody_cg_height = 0.9;  // hinge 2.994 ft above the bolster: offsets matter
@@ -311,11 +312,11 @@ namespace {
 // each deflection satisfies k_T y = -(F_Y + N_Y) of its wheel, and at the centred
 // equilibrium it equals the damped rail's steady deflection.
 TEST(FreightCarRails, QuasiStaticRailsSatisfyTheirForceBalance) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const FreightCar damped = tangent_car(c);
   Workspace ws;
   const State x_damped = damped.centred_equilibrium(ws);
-  CurveEntryCase q = c;
+  testing::ThesisCase q = c;
   q.vehicle.rail_lateral_damping = 0.0;
   const FreightCar quasi = tangent_car(q);
   State x = x_damped, dx;

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
@@ -33,7 +33,7 @@ TEST(TruckHuntingRms, PassesTheHuntingBandAndRemovesTheMean) {
 }
 
 TEST(CriticalSpeedObjective, ReportsAStatusWhenNoCrossingIsInTheRange) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const ContactTable table(c.contact_table);
   CriticalSpeedOptions o;
   o.v_low = 5.0;

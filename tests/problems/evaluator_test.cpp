@@ -3,15 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
 
 std::vector<Scenario> two_scenarios() {
   std::vector<Scenario> s;
-  for (const char* name : {"baseline", "radial"}) {
-    const CurveEntryCase c = testing::catalog_case(name);
+  for (const auto& [name, c] : {std::pair{"baseline", testing::baseline_case()},
+                                std::pair{"radial", testing::radial_case()}}) {
     Scenario sc;
     sc.name = name;
     sc.track = c.track;
@@ -26,7 +26,7 @@ std::vector<Scenario> two_scenarios() {
 }
 
 TEST(Evaluator, GivesTheSameNumbersWhateverTheThreadCount) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   VehicleParams softer = c.vehicle;
   softer.secondary_lateral.stiffness *= 0.5;
   const std::vector<VehicleParams> designs{c.vehicle, softer};
@@ -43,7 +43,7 @@ TEST(Evaluator, GivesTheSameNumbersWhateverTheThreadCount) {
 }
 
 TEST(Evaluator, RecordsAFailedDesignInsteadOfThrowing) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   VehicleParams broken = c.vehicle;
   broken.carbody_mass = -1.0;  // the model refuses it
   const auto r = evaluate({broken}, two_scenarios(), 2);

@@ -1,4 +1,5 @@
-// Test fixtures: catalog cases and simple contact tables.
+// Test fixtures for design tests: catalog cases read through the case reader. Tests of the
+// model, objectives and problems use the plain C++ builders of support/thesis_cars.hpp.
 #pragma once
 
 #include <string>
@@ -15,22 +16,6 @@ inline CurveEntryCase catalog_case(const std::string& name,
   YAML::Node root = parse_yaml(catalog_yaml(name), name);
   for (const std::string& o : overrides) apply_override(root, o, name);
   return read_case(root, name);
-}
-
-// Cylindrical wheels on flat rails: radius r0, zero contact angles and roll everywhere,
-// so the rails exert no lateral force but creep.
-inline ContactTableData cylindrical_table(double r0) {
-  ContactTableData d;
-  for (int i = -100; i <= 100; ++i) {
-    d.y.push_back(0.01 * i);  // +-1 m: free bodies may drift far
-    d.r_left.push_back(r0);
-    d.r_right.push_back(r0);
-    d.delta_left.push_back(0.0);
-    d.delta_right.push_back(0.0);
-    d.roll.push_back(0.0);
-  }
-  d.source = "cylindrical";
-  return d;
 }
 
 }  // namespace truckopt::testing

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "curving.hpp"
-#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
@@ -18,7 +18,7 @@ struct BaselineRun {
 };
 
 BaselineRun run_baseline(IntegratorKind kind, double dt, double rtol = 1e-6) {
-  CurveEntryCase c = testing::catalog_case("baseline");
+  testing::ThesisCase c = testing::baseline_case();
   c.simulation.integrator = kind;
   c.simulation.rk4_step = dt;
   c.simulation.thesis_off_flange_step = dt;
@@ -68,7 +68,7 @@ TEST(BaselineCurveEntry, BdfWithFlangeEventsAgreesWithFineRk4WithinOnePercent) {
 // Without the flange-onset restarts the BDF's Newton iteration steps across the contact
 // table's jump and settles on a wrong solution that its error test does not catch.
 TEST(BaselineCurveEntry, BdfWithoutEventsMissesTheLeadFlangeForce) {
-  CurveEntryCase c = testing::catalog_case("baseline");
+  testing::ThesisCase c = testing::baseline_case();
   c.simulation.stiff.events = false;
   const FreightCar car = c.make_car();
   Workspace ws;
@@ -83,7 +83,7 @@ TEST(BaselineCurveEntry, BdfWithoutEventsMissesTheLeadFlangeForce) {
 // The Coulomb secondary (Table 2): BDF stops at the friction elements' stick/slip
 // transitions as well as at the flange onsets, and agrees with fine RK4.
 TEST(CoulombCurveEntry, BdfStopsAtStickSlipAndAgreesWithFineRk4) {
-  CurveEntryCase c = testing::catalog_case("coulomb");
+  testing::ThesisCase c = testing::coulomb_case();
   c.simulation.output_interval = 0.01;
   const FreightCar car = c.make_car();
   EXPECT_EQ(car.event_count(), 8 + 2 * 4);
@@ -130,7 +130,7 @@ TEST(BaselineCurveEntry, AdaptiveConvergesAsTheToleranceTightens) {
 // forces on all wheels add up to nothing (no cant deficiency to balance), and so do their
 // yaw moments about the carbody centre.
 TEST(BaselineCurveEntry, SteadyCurvingIsInLateralEquilibrium) {
-  CurveEntryCase c = testing::catalog_case("baseline");
+  testing::ThesisCase c = testing::baseline_case();
   const FreightCar car = c.make_car();
   Workspace ws;
   const SimulationResult r = simulate(car, car.centred_equilibrium(ws), c.simulation);

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "analysis/hunting.hpp"
-#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
@@ -49,7 +49,7 @@ std::vector<double> frequencies_of(const std::vector<Mode>& ms, const std::strin
 }
 
 TEST(LinearStability, FreeConicalWheelsetHasKlingelsWavelength) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const VehicleParams p = without_suspension(c.vehicle);
   const double r0 = 0.4572, lambda = 0.05, a = p.half_contact_spacing, V = 3.0;
   const FreightCar car = linearised_car(p, cone(r0, lambda), V, LinearisationOptions{});
@@ -62,7 +62,7 @@ TEST(LinearStability, FreeConicalWheelsetHasKlingelsWavelength) {
 }
 
 TEST(LinearStability, RigidTwoAxleTruckHasTheRigidTruckWavelength) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   VehicleParams p = without_suspension(c.vehicle);
   // Wheelsets locked to a truck frame that cannot warp, the frame free of the carbody.
   p.primary_lateral.stiffness = 4e9;
@@ -85,7 +85,7 @@ TEST(LinearStability, RigidTwoAxleTruckHasTheRigidTruckWavelength) {
 }
 
 TEST(LinearStability, CarbodyLateralAndRollOnTheSecondaryMatchAHandCalculation) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   VehicleParams p = c.vehicle;
   // Trucks and wheelsets a million times heavier: the carbody sways on fixed trucks.
   for (double* m : {&p.wheelset_mass, &p.wheelset_yaw_inertia, &p.wheelset_spin_inertia,
@@ -139,7 +139,7 @@ Eigen::MatrixXd jacobian(const FreightCar& car, const std::vector<int>& states) 
 }
 
 TEST(LinearStability, LinearisationMatchesTheJacobianOfTheNonlinearModel) {
-  CurveEntryCase c = testing::catalog_case("baseline");
+  testing::ThesisCase c = testing::baseline_case();
   // Saturation bends the creep law even at the centred state (the treads' spin creepage
   // already loads the contacts), by 1 - 0.98: with a very large friction coefficient the
   // nonlinear model's slopes are the linear ones.
@@ -168,7 +168,7 @@ TEST(LinearStability, LinearisationMatchesTheJacobianOfTheNonlinearModel) {
 }
 
 TEST(LinearStability, LinearAndNonlinearCriticalSpeedsAgreeOnAConicalProfile) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   const ContactTable table = cone(0.4572, 0.05);
   std::vector<double> speeds;
   for (int i = 0; i <= 10; ++i) speeds.push_back(10.0 + 6.0 * i);

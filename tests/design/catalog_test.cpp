@@ -1,0 +1,77 @@
+// The test builders of the thesis cars (tests/support/thesis_cars.cpp) against the catalog
+// (design/catalog/*.yaml) as the case reader reads it: every double the same, so that
+// model tests built on the builders test the cars users run, and the two cannot drift.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "support/cases.hpp"
+#include "support/thesis_cars.hpp"
+
+namespace truckopt {
+namespace {
+
+// VehicleParams, TrackLayout and RunConditions hold only doubles: compared as arrays, a
+// field added to the struct is compared too.
+template <class T>
+std::vector<double> as_doubles(const T& value) {
+  static_assert(std::is_trivially_copyable_v<T> && sizeof(T) % sizeof(double) == 0);
+  std::vector<double> d(sizeof(T) / sizeof(double));
+  std::memcpy(d.data(), &value, sizeof(T));
+  return d;
+}
+
+template <class T>
+void expect_same_doubles(const T& built, const T& read, const char* what) {
+  const std::vector<double> b = as_doubles(built), r = as_doubles(read);
+  for (std::size_t i = 0; i < b.size(); ++i) EXPECT_EQ(b[i], r[i]) << what << " double #" << i;
+}
+
+void expect_same_simulation(const SimulationOptions& b, const SimulationOptions& r) {
+  EXPECT_EQ(b.duration, r.duration);
+  EXPECT_EQ(b.output_interval, r.output_interval);
+  EXPECT_EQ(b.integrator, r.integrator);
+  EXPECT_EQ(b.adaptive.relative_tolerance, r.adaptive.relative_tolerance);
+  EXPECT_EQ(b.adaptive.absolute_tolerance, r.adaptive.absolute_tolerance);
+  EXPECT_EQ(b.adaptive.initial_step, r.adaptive.initial_step);
+  EXPECT_EQ(b.adaptive.min_step, r.adaptive.min_step);
+  EXPECT_EQ(b.adaptive.max_step, r.adaptive.max_step);
+  EXPECT_EQ(b.stiff.relative_tolerance, r.stiff.relative_tolerance);
+  EXPECT_EQ(b.stiff.displacement_tolerance, r.stiff.displacement_tolerance);
+  EXPECT_EQ(b.stiff.rate_tolerance, r.stiff.rate_tolerance);
+  EXPECT_EQ(b.stiff.max_step, r.stiff.max_step);
+  EXPECT_EQ(b.stiff.max_order, r.stiff.max_order);
+  EXPECT_EQ(b.stiff.events, r.stiff.events);
+  EXPECT_EQ(b.rk4_step, r.rk4_step);
+  EXPECT_EQ(b.thesis_off_flange_step, r.thesis_off_flange_step);
+  EXPECT_EQ(b.thesis_on_flange_step, r.thesis_on_flange_step);
+}
+
+void expect_same_case(const testing::ThesisCase& built, const char* catalog_name) {
+  SCOPED_TRACE(catalog_name);
+  const CurveEntryCase read = testing::catalog_case(catalog_name);
+  expect_same_doubles(built.vehicle, read.vehicle, "vehicle");
+  expect_same_doubles(built.track, read.track, "track");
+  expect_same_doubles(built.run, read.run, "run");
+  expect_same_simulation(built.simulation, read.simulation);
+  EXPECT_EQ(built.flange_contact_angle, read.contact.flange_contact_angle);
+  EXPECT_FALSE(read.initial.has_value());  // the builders start from the centred equilibrium
+  const ContactTableData &b = built.contact_table, &r = read.contact_table;
+  EXPECT_EQ(b.source, r.source);
+  EXPECT_EQ(b.y, r.y);
+  EXPECT_EQ(b.r_left, r.r_left);
+  EXPECT_EQ(b.r_right, r.r_right);
+  EXPECT_EQ(b.delta_left, r.delta_left);
+  EXPECT_EQ(b.delta_right, r.delta_right);
+  EXPECT_EQ(b.roll, r.roll);
+}
+
+TEST(ThesisCarBuilders, BaselineIsTheCatalogBaseline) { expect_same_case(testing::baseline_case(), "baseline"); }
+TEST(ThesisCarBuilders, CoulombIsTheCatalogCoulombCase) { expect_same_case(testing::coulomb_case(), "coulomb"); }
+TEST(ThesisCarBuilders, RadialIsTheCatalogRadialCase) { expect_same_case(testing::radial_case(), "radial"); }
+
+}  // namespace
+}  // namespace truckopt
