@@ -1,5 +1,6 @@
 // Calibration (problems/calibration.cpp) against a known answer: traces simulated with the
 // Coulomb truck of Table 2, 2 % noise added, and the breakouts fitted from 50 % off.
+// (Built with the design tests: it names parameters by case-file path, vehicle_parameter.)
 #include "calibration.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +52,18 @@ CalibrationTarget noisy_target(const CurveEntryCase& c, double noise, unsigned s
 }
 
 TEST(Calibration, RecoversTheWarpBreakoutAndReportsTheUnslippedWedgeUndetermined) {
-  const CurveEntryCase c = testing::catalog_case("coulomb", {});
+  CurveEntryCase c = testing::catalog_case("coulomb", {});
+  // The fit's 100-odd runs on the stiff integrator (0.03 s a run where the case's
+  // Dormand-Prince takes 0.5 s): the traces and the fit come from the same integrator, so
+  // the known answer stays exact. Its tolerances are 1000 times the case's: integrator
+  // noise in the difference quotients must stay below what the traces say about F_Y0 (at
+  // 100 times the case's, the noise alone narrowed F_Y0's interval to a factor 1.8 and
+  // called it determined; at 1000 times it spans a factor 346 either way).
+  c.simulation.integrator = IntegratorKind::bdf;
+  c.simulation.stiff.relative_tolerance = 3e-7;
+  c.simulation.stiff.displacement_tolerance = 3e-9;  // m or rad
+  c.simulation.stiff.rate_tolerance = 3e-7;          // m/s or rad/s
+  c.simulation.output_interval = 0.01;               // the traces' spacing
   const std::vector<CalibrationTarget> targets{noisy_target(c, 0.02, 7)};
   // Bounds a factor 4 either way of Table 2's values, as an engineer would bracket them.
   const DesignSpace space({breakout("T_W0", "vehicle.secondary.warp_breakout", 1600, 25000, c.vehicle),
