@@ -26,6 +26,8 @@ TEST_P(ThesisStudy, ReproducesItsCommittedNumbers) {
   const std::string name = GetParam();
   const fs::path committed = fs::path("results/thesis") / name / "summary.json";
   ASSERT_TRUE(fs::exists(committed)) << committed;
+  if (name == "wheel-rail-profile" && !fs::exists("../shared/data/profiles"))
+    GTEST_SKIP() << "its worn case reads ../shared/data/profiles, absent here";
   const testing::TempFolder dir;
   const fs::path out = dir / "study";
   StudyArgs a;

@@ -20,6 +20,10 @@ namespace {
 
 TEST(CatalogCases, AllReadAndDescribeAValidCar) {
   for (const CatalogEntry& e : catalog()) {
+    // Cases on measured profiles read them from ../shared (absent from a bare clone).
+    if (std::string(catalog_yaml(e.name)).find("../shared/data/profiles") != std::string::npos &&
+        !std::filesystem::exists("../shared/data/profiles"))
+      continue;
     const CurveEntryCase c = testing::catalog_case(e.name);
     std::string why;
     EXPECT_TRUE(c.vehicle.IsValid(&why)) << e.name << ": " << why;
