@@ -13,7 +13,12 @@ add_library(truckopt_model
   contact/profile.cpp
   contact/profiles.cpp
   contact/wheel_rail.cpp
+  body_positions.cpp
+  equations_of_motion.cpp
   freight_car.cpp
+  rails.cpp
+  suspension_forces.cpp
+  wheelset_contact.cpp
   track.cpp
   vehicle_params.cpp
 )

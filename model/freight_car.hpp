@@ -113,10 +113,6 @@ class FreightCar {
   double nominal_wheel_load() const { return wheel_rail_.nominal_wheel_load; }
 
  private:
-  // Rail forces on wheelset i for given rail deflections; false if off the table.
-  bool wheelset_contact(int i, const State& x, double rail_left, double rail_right,
-                        const WheelsetMotion& motion, WheelsetLoads loads, Workspace& ws) const;
-
   const ConnectionElement* secondary_elements(int k) const;
   // Wheelset i's lateral position less each rail's deflection (the table's argument for
   // each wheel); damped rails only, the others leave them zero here.
