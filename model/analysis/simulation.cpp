@@ -2,8 +2,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
-#include "integrators/bdf.hpp"
+#include "integrators/bdf_stepper.hpp"
+#include "integrators/stepper.hpp"
 
 namespace truckopt {
 
@@ -95,25 +97,6 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
   }
 }
 
-// The stiff integrator's view of the car.
-struct StiffSystem {
-  const FreightCar* car;
-  Workspace* ws;
-  Workspace* ws_events;  // the friction events evaluate the derivatives on their own
-  static bool rhs(double t, const double* x, double* dx, void* user) {
-    auto& s = *static_cast<StiffSystem*>(user);
-    State xs = Eigen::Map<const State>(x), dxs;
-    if (!s.car->derivatives(t, xs, dxs, *s.ws)) return false;
-    Eigen::Map<State> out(dx);
-    out = dxs;
-    return true;
-  }
-  static bool events(double t, const double* x, double* out, void* user) {
-    auto& s = *static_cast<StiffSystem*>(user);
-    return s.car->event_margins(t, Eigen::Map<const State>(x), *s.ws_events, out);
-  }
-};
-
 BdfOptions bdf_options(const StiffOptions& o) {
   using namespace layout;
   BdfOptions b;
@@ -151,7 +134,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.message = "quasi-static rails (zero rail damping) need the rk4 or rk4-thesis integrator";
     return r;
   }
-  Workspace ws_step, ws_obs;
+  Workspace ws_step, ws_obs, ws_events;  // the friction events evaluate the derivatives on their own
   ws_obs.warm_start_contact = true;  // samples a few ms apart: fewer contact passes
   auto rhs = [&](double t, const State& x, State& dx) { return car.derivatives(t, x, dx, ws_step); };
   auto fail = [&](RunStatus s, const Workspace& ws, double t) {
@@ -168,121 +151,63 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
   r.samples.push_back(o0);
   long next = 1;
   const double T = opt.duration, dt_out = opt.output_interval;
-  State x = initial;
-  double t = 0.0;
 
-  if (opt.integrator == IntegratorKind::adaptive) {
-    DormandPrince<State> dp(opt.adaptive);
-    if (!dp.start(rhs, 0.0, initial, r.stats)) {
-      fail(from_model(ws_step.status), ws_step, 0.0);
-      return r;
+  using Outcome = Stepper<State>::Outcome;
+  auto events = [&](double t, const State& x, double* out) { return car.event_margins(t, x, ws_events, out); };
+  auto fixed_step = [&](const State&) { return opt.rk4_step; };
+  auto thesis_step = [&](const State& x) {
+    return car.any_wheel_on_flange(x) ? opt.thesis_on_flange_step : opt.thesis_off_flange_step;
+  };
+  std::unique_ptr<Stepper<State>> stepper;
+  switch (opt.integrator) {
+    case IntegratorKind::adaptive:
+      stepper = std::make_unique<DormandPrinceStepper<State, decltype(rhs)>>(rhs, opt.adaptive);
+      break;
+    case IntegratorKind::bdf: {
+      std::vector<double> stops;
+      if (opt.stiff.events) stops = car.track_section_times(T);
+      stops.push_back(T);
+      stepper = std::make_unique<BdfStepper<State, decltype(rhs), decltype(events)>>(
+          bdf_options(opt.stiff), rhs, events, opt.stiff.events ? car.event_count() : 0, std::move(stops));
+      break;
     }
-    while (dp.t() < T) {
-      const StepResult s = dp.step(rhs, T, r.stats);
-      if (s != StepResult::ok) {
-        fail(s == StepResult::rhs_failed ? from_model(ws_step.status) : RunStatus::integrator_failure,
-             ws_step, dp.t());
-        if (s == StepResult::step_too_small) r.message += ": step size below minimum";
-        break;
-      }
-      if (!sample(car, next, dt_out, dp.t_old(), dp.t(),
-                  [&](double tt) { return dp.dense(tt); }, ws_obs, r)) {
-        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
-        break;
-      }
+    case IntegratorKind::rk4:
+      stepper = std::make_unique<Rk4Stepper<State, decltype(rhs), decltype(fixed_step)>>(rhs, fixed_step, opt.rk4_step);
+      break;
+    case IntegratorKind::rk4_thesis:
+      stepper = std::make_unique<Rk4Stepper<State, decltype(rhs), decltype(thesis_step)>>(rhs, thesis_step, 0.0);
+      break;
+  }
+  // What a stepper's failure means for the run: the model's reason when the right-hand
+  // side refused a state, otherwise the integrator's.
+  auto step_failed = [&](Outcome s, double t) {
+    if (s == Outcome::rhs_failed || ws_step.status != ModelStatus::ok) {
+      fail(from_model(ws_step.status), ws_step, t);
+      return;
     }
-    t = dp.t();
-    x = dp.x();
-  } else if (opt.integrator == IntegratorKind::bdf) {
-    Workspace ws_events;
-    StiffSystem system{&car, &ws_step, &ws_events};
-    Bdf bdf(kStateCount, bdf_options(opt.stiff));
-    bdf.set_rhs(&StiffSystem::rhs, &system);
-    if (opt.stiff.events) bdf.set_roots(car.event_count(), &StiffSystem::events);
-    std::vector<double> stops;
-    if (opt.stiff.events) stops = car.track_section_times(T);
-    stops.push_back(T);
-    if (!bdf.start(0.0, initial.data())) {
-      fail(RunStatus::integrator_failure, ws_step, 0.0);
-      return r;
+    fail(RunStatus::integrator_failure, ws_step, t);
+    if (*stepper->message()) r.message += std::string(": ") + stepper->message();
+  };
+  const Outcome started = stepper->start(0.0, initial, r.stats);
+  if (started != Outcome::ok) {
+    step_failed(started, 0.0);
+    return r;
+  }
+  while (!stepper->reached(T)) {
+    const Outcome s = stepper->step(T, r.stats);
+    if (s != Outcome::ok) {
+      step_failed(s, stepper->t());
+      break;
     }
-    std::size_t stop = 0;
-    while (bdf.t() < T) {
-      while (stops[stop] <= bdf.t()) ++stop;
-      const Bdf::Outcome s = bdf.step(stops[stop]);
-      if (s == Bdf::Outcome::failed) {
-        // CVODE gives up after repeated right-hand-side failures: say what the model saw.
-        fail(ws_step.status != ModelStatus::ok ? from_model(ws_step.status)
-                                               : RunStatus::integrator_failure,
-             ws_step, bdf.t());
-        if (r.status == RunStatus::integrator_failure) r.message += std::string(": ") + bdf.message();
-        break;
-      }
-      if (!sample(car, next, dt_out, bdf.t_old(), bdf.t(),
-                  [&](double tt) {
-                    State xs;
-                    bdf.dense(tt, xs.data());
-                    return xs;
-                  },
-                  ws_obs, r)) {
-        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
-        break;
-      }
-      // A flange contact beginning or ending moves the contact point across the table's
-      // jump, and a friction element sticking or slipping changes its slope from
-      // breakout/band to zero: the solution's derivatives jump (or its Jacobian does), so
-      // the BDF history and Jacobian are discarded. At a track
-      // section boundary only the superelevation's second derivative jumps (a step of
-      // about 0.02 m/s^2 in the bodies' lateral forcing on the baseline): the step ends
-      // exactly there and the history is kept, error control lowering the order if it
-      // must (restarting there too cost 40 % more steps and no accuracy, model/README.md).
-      if (s == Bdf::Outcome::root && bdf.t() < T) {
-        ++r.stats.restarts;
-        if (!bdf.start(bdf.t(), bdf.x())) {
-          fail(RunStatus::integrator_failure, ws_step, bdf.t());
-          break;
-        }
-      }
-    }
-    t = bdf.t();
-    x = Eigen::Map<const State>(bdf.x());
-    bdf.add_stats(r.stats);
-  } else {
-    State f;
-    ++r.stats.rhs_evaluations;
-    if (!rhs(0.0, x, f)) {
-      fail(from_model(ws_step.status), ws_step, 0.0);
-      return r;
-    }
-    long step_index = 0;
-    while (t < T * (1.0 - 1e-12)) {
-      double h = opt.rk4_step;
-      if (opt.integrator == IntegratorKind::rk4_thesis)
-        h = car.any_wheel_on_flange(x) ? opt.thesis_on_flange_step : opt.thesis_off_flange_step;
-      h = std::min(h, T - t);
-      const State x0 = x, f0 = f;
-      const double t0 = t;
-      if (rk4_step(rhs, t0, x, f0, h, r.stats) != StepResult::ok) {
-        fail(from_model(ws_step.status), ws_step, t0);
-        break;
-      }
-      ++step_index;
-      // Accumulate time as t0 + h, but snap to the exact grid for the plain fixed step.
-      t = (opt.integrator == IntegratorKind::rk4) ? std::min(T, step_index * opt.rk4_step) : t0 + h;
-      ++r.stats.rhs_evaluations;
-      if (!rhs(t, x, f)) {
-        fail(from_model(ws_step.status), ws_step, t);
-        break;
-      }
-      const double hh = t - t0;
-      if (!sample(car, next, dt_out, t0, t,
-                  [&](double tt) { return hermite_interpolate(x0, f0, x, f, hh, (tt - t0) / hh); },
-                  ws_obs, r)) {
-        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
-        break;
-      }
+    if (!sample(car, next, dt_out, stepper->t_old(), stepper->t(),
+                [&](double tt) { return stepper->dense(tt); }, ws_obs, r)) {
+      fail(from_model(ws_obs.status), ws_obs, next * dt_out);
+      break;
     }
   }
+  stepper->finish(r.stats);
+  const double t = stepper->t();
+  const State x = stepper->x();
   r.sim_time = r.status == RunStatus::ok ? T : t;
   r.final_state = x;
   r.normal_force_nonconverged = ws_step.normal_force_nonconverged + ws_obs.normal_force_nonconverged;
