@@ -25,7 +25,7 @@ struct OnFlange {
   State x;
   double t = 2.5;
   OnFlange() {
-    Workspace ws;
+    Workspace ws = car.make_workspace();
     SimulationOptions o = baseline().simulation;
     o.duration = t;
     x = simulate(car, car.centred_equilibrium(ws), o).final_state;
@@ -41,7 +41,7 @@ const OnFlange& on_flange() {
 void BM_Derivatives(benchmark::State& state) {
   const OnFlange& s = on_flange();
   const State x[2] = {s.x, s.x + State::Constant(1e-6)};
-  Workspace ws;
+  Workspace ws = s.car.make_workspace();
   State dx;
   int k = 0;
   for (auto _ : state) {
@@ -55,7 +55,7 @@ BENCHMARK(BM_Derivatives);
 // the normal-force iteration (loads of the lead wheelset on its flange).
 void BM_WheelsetContact(benchmark::State& state) {
   const OnFlange& s = on_flange();
-  Workspace ws;
+  Workspace ws = s.car.make_workspace();
   State dx;
   s.car.derivatives(s.t, s.x, dx, ws);
   const ContactTable& table = s.car.contact_table();
@@ -87,7 +87,7 @@ BENCHMARK(BM_WheelsetContact);
 void curve_entry(benchmark::State& state, IntegratorKind kind, double dt) {
   const CurveEntryCase& c = baseline();
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   SimulationOptions o = c.simulation;
   o.integrator = kind;

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   }
   const CurveEntryCase c = read_case(parse_yaml(catalog_yaml(name), name), name);
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
 
   std::vector<Method> methods;

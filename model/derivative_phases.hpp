@@ -83,8 +83,8 @@ void suspension_forces(const VehicleParams& p, double r0, double V, const BodyPo
 // workspace's memo when its inputs are bit for bit those of the last solution. Fills
 // ws.geometry, ws.contact, ws.rail_left and ws.rail_right of wheelset i; false if off the
 // table.
-bool wheelset_contact(const ContactTable& table, const WheelRailParams& wheel_rail,
-                      const void* car, int i, const State& x, double rail_left, double rail_right,
+bool wheelset_contact(const ContactTable& table, const WheelRailParams& wheel_rail, int i,
+                      const State& x, double rail_left, double rail_right,
                       const WheelsetMotion& motion, WheelsetLoads loads, Workspace& ws);
 
 // Phase 5: dx/dt from the forces (B.38-B.60, A.16, A.17, eq. 2.13). Returns false on a

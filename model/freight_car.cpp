@@ -4,7 +4,10 @@
 #include "rails.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace truckopt {
@@ -19,10 +22,17 @@ const char* to_string(ModelStatus s) {
   return "unknown";
 }
 
+namespace {
+std::uint64_t next_car_id() {
+  static std::atomic<std::uint64_t> next{1};  // 0 is no car's
+  return next.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
 FreightCar::FreightCar(VehicleParams params, Track track,
                        std::shared_ptr<const ContactTable> contact, RunConditions run,
                        ModelOptions options)
-    : params_(params), track_(std::move(track)), contact_(std::move(contact)), run_(run) {
+    : id_(next_car_id()), params_(params), track_(std::move(track)), contact_(std::move(contact)), run_(run) {
   wheel_rail_.saturate = options.creep_saturation;
   if (run_.deceleration > 0.0 && !(run_.final_speed > 0.0 && run_.final_speed < run_.speed))
     throw std::invalid_argument("vehicle: a speed ramp needs 0 < final_speed < speed");
@@ -39,6 +49,20 @@ FreightCar::FreightCar(VehicleParams params, Track track,
   // Table 1 by 0.5^(2/3); see model/README.md.)
   wheel_rail_.nominal_wheel_load =
       params_.static_wheel_load(kGravity) / std::cos(contact_->nominal_contact_angle());
+}
+
+Workspace FreightCar::make_workspace() const {
+  Workspace ws;
+  ws.car_id_ = id_;
+  return ws;
+}
+
+void FreightCar::workspace_mismatch(const Workspace& ws) const {
+  std::fprintf(stderr,
+               "truckopt: broken invariant: a Workspace made by car %llu used with car %llu "
+               "(its contact memo belongs to another model); make one with make_workspace()\n",
+               static_cast<unsigned long long>(ws.car_id_), static_cast<unsigned long long>(id_));
+  std::abort();
 }
 
 double FreightCar::speed(double t) const {
@@ -121,6 +145,7 @@ int FreightCar::event_count() const {
 }
 
 bool FreightCar::event_margins(double t, const State& x, Workspace& ws, double* out) const {
+  check_workspace(ws);
   // A table without a flange on one side never reaches it: a margin that stays negative.
   auto finite = [](double onset, double fallback) { return std::isfinite(onset) ? onset : fallback; };
   const double onset_left = finite(contact_->flange_onset_left(), 1.0);
@@ -165,6 +190,7 @@ std::vector<double> FreightCar::track_section_times(double duration) const {
 
 // The phases are declared, with their contracts, in derivative_phases.hpp.
 bool FreightCar::derivatives(double t, const State& x, State& dx, Workspace& ws) const {
+  check_workspace(ws);
   ws.status = ModelStatus::ok;
   ws.failed_wheelset = -1;
   dx.setZero();
@@ -204,13 +230,13 @@ bool FreightCar::derivatives(double t, const State& x, State& dx, Workspace& ws)
     phases::suspension_forces(params_, r0, V, bodies, x, roll, roll_rate, forces, inputs, ws);
     if (rails != RailModel::quasi_static) {
       for (int i = 0; i < kWheelsetCount; ++i)
-        if (!phases::wheelset_contact(*contact_, wheel_rail_, this, i, x, rail_l[i], rail_r[i],
+        if (!phases::wheelset_contact(*contact_, wheel_rail_, i, x, rail_l[i], rail_r[i],
                                       inputs.motion[i], inputs.loads[i], ws))
           return fail(ModelStatus::left_contact_table, i);
       continue;
     }
     double rail_change = 0.0;
-    const int failed = phases::solve_quasi_static_rails(*contact_, wheel_rail_, this,
+    const int failed = phases::solve_quasi_static_rails(*contact_, wheel_rail_,
                                                         params_.rail_lateral_stiffness, x, inputs,
                                                         rail_l, rail_r, rail_change, ws);
     if (failed >= 0) return fail(ModelStatus::left_contact_table, failed);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,8 +43,11 @@ struct ModelOptions {
   bool creep_saturation = true;  // false: linear creep (Kalker's coefficients unbounded)
 };
 
-// Scratch space for one evaluation, and what it found out. Sized once; no allocation in
-// derivatives().
+// Scratch space for the evaluations of one car, and what the last one found out. Sized
+// once; no allocation in derivatives(). Made by its car (FreightCar::make_workspace) and
+// usable only with that car or its copies: the contact memo below is valid for one model
+// only, so using it with another car is a broken invariant that aborts.
+class FreightCar;
 struct Workspace {
   ModelStatus status = ModelStatus::ok;
   int failed_wheelset = -1;
@@ -59,7 +63,7 @@ struct Workspace {
   // difference-quotient Jacobian perturbs one state at a time, and most leave most
   // wheelsets' contact inputs bit for bit unchanged.
   struct ContactMemo {
-    const void* car = nullptr;
+    bool filled = false;
     ContactGeometry geometry;
     WheelsetMotion motion;
     WheelsetLoads loads;
@@ -68,12 +72,20 @@ struct Workspace {
   // Start each contact iteration from this workspace's last solution (for a series of
   // observations; never for an integrator's right-hand side, see solve_wheelset_contact).
   bool warm_start_contact = false;
+
+ private:
+  friend class FreightCar;
+  Workspace() = default;
+  std::uint64_t car_id_ = 0;  // FreightCar::id_ of the car that made it
 };
 
 class FreightCar {
  public:
   FreightCar(VehicleParams params, Track track, std::shared_ptr<const ContactTable> contact,
              RunConditions run, ModelOptions options = {});
+
+  // A workspace for this car (and its copies, which are the same model).
+  Workspace make_workspace() const;
 
   // dx/dt at time t. Thread-safe: writes only to `dxdt` and `ws`. Returns false (with
   // ws.status saying why) when the state is outside the model's domain.
@@ -118,6 +130,15 @@ class FreightCar {
   // each wheel); damped rails only, the others leave them zero here.
   void effective_excursions(int i, const State& x, double& left, double& right) const;
 
+  // Aborts unless `ws` was made by this car or a copy of it (a broken invariant).
+  void check_workspace(const Workspace& ws) const {
+    if (ws.car_id_ != id_) workspace_mismatch(ws);
+  }
+  [[noreturn]] void workspace_mismatch(const Workspace& ws) const;
+
+  // Process-unique, taken at construction and kept by copies: a car built later at the
+  // same address has another one.
+  std::uint64_t id_;
   VehicleParams params_;
   Track track_;
   std::shared_ptr<const ContactTable> contact_;

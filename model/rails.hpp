@@ -27,7 +27,7 @@ namespace phases {
 // `change` receives the largest |change| of a wheelset's two deflections summed, m. Returns
 // the first wheelset whose contact left the table, or -1.
 int solve_quasi_static_rails(const ContactTable& table, const WheelRailParams& wheel_rail,
-                             const void* car, double rail_stiffness, const State& x,
+                             double rail_stiffness, const State& x,
                              const ContactInputs& inputs, double* rail_left, double* rail_right,
                              double& change, Workspace& ws);
 

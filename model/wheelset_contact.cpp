@@ -19,8 +19,8 @@ int wheelset_roll(const ContactTable& table, const State& x, const double* rail_
   return -1;
 }
 
-bool wheelset_contact(const ContactTable& table, const WheelRailParams& wheel_rail,
-                      const void* car, int i, const State& x, double rail_left, double rail_right,
+bool wheelset_contact(const ContactTable& table, const WheelRailParams& wheel_rail, int i,
+                      const State& x, double rail_left, double rail_right,
                       const WheelsetMotion& motion, WheelsetLoads loads, Workspace& ws) {
   const int base = layout::kWheelsetBase[i];
   const double y = x[base + layout::kWsLateral];
@@ -32,10 +32,10 @@ bool wheelset_contact(const ContactTable& table, const WheelRailParams& wheel_ra
   loads.roll_accel_offset += g.roll_curvature * motion.lateral_rate * motion.lateral_rate;
   Workspace::ContactMemo& memo = ws.memo[static_cast<std::size_t>(i)];
   auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
-  if (!(memo.car == car && same(memo.geometry, g) && same(memo.motion, m) && same(memo.loads, loads))) {
-    const bool warm = ws.warm_start_contact && memo.car == car;
+  if (!(memo.filled && same(memo.geometry, g) && same(memo.motion, m) && same(memo.loads, loads))) {
+    const bool warm = ws.warm_start_contact && memo.filled;
     ws.contact[i] = solve_wheelset_contact(g, m, loads, wheel_rail, warm ? &ws.contact[i] : nullptr);
-    memo = {car, g, m, loads};
+    memo = {true, g, m, loads};
   }
   ws.rail_left[i] = rail_left;
   ws.rail_right[i] = rail_right;

@@ -26,7 +26,7 @@ std::vector<std::vector<double>> simulated_channels(const VehicleParams& car, co
   std::vector<Observation> samples;
   try {
     const FreightCar model(car, Track(s.track), s.contact, s.run);
-    Workspace ws;
+    Workspace ws = model.make_workspace();
     SimulationResult r = simulate(model, model.centred_equilibrium(ws), s.simulation);
     if (status) *status = r.status == RunStatus::ok ? "ok" : r.message;
     samples = std::move(r.samples);

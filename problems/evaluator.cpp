@@ -16,7 +16,7 @@ ScenarioResult run_one(const VehicleParams& p, const Scenario& s) {
   ScenarioResult r;
   try {
     const FreightCar car(p, Track(s.track), s.contact, s.run);
-    Workspace ws;
+    Workspace ws = car.make_workspace();
     const SimulationResult sim = simulate(car, car.centred_equilibrium(ws), s.simulation);
     r.status = sim.status;
     r.message = sim.message;

@@ -64,7 +64,7 @@ std::string before_after_csv(const Study& s, const VehicleParams& best) {
   const Scenario& sc = s.setup->scenarios.front();
   auto run = [&](const VehicleParams& p) {
     const FreightCar car(p, Track(sc.track), sc.contact, sc.run);
-    Workspace ws;
+    Workspace ws = car.make_workspace();
     return simulate(car, car.centred_equilibrium(ws), sc.simulation);
   };
   const SimulationResult a = run(s.setup->base), b = run(best);

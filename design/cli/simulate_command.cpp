@@ -45,7 +45,7 @@ int run_simulate(const SimulateArgs& args) {
   try {
     const FreightCar car = c.make_car();
     if (!c.initial) {
-      Workspace ws;
+      Workspace ws = car.make_workspace();
       c.initial = car.centred_equilibrium(ws);
     }
     const SimulationResult r = simulate(car, *c.initial, c.simulation);

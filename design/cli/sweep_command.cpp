@@ -394,7 +394,7 @@ int run_sweep(const StudyArgs& args) {
   parallel_for(s.points.size(), s.threads, [&](std::size_t i) {
     const CurveEntryCase& c = cases[i];
     const FreightCar car = c.make_car();
-    Workspace ws;
+    Workspace ws = car.make_workspace();
     const State x0 = c.initial ? *c.initial : car.centred_equilibrium(ws);
     SimulationResult r = simulate(car, x0, c.simulation);
     PointResult& out = results[i];

@@ -35,7 +35,7 @@ int run_synth(const SynthArgs& a) {
   }
   try {
     const FreightCar car = c.make_car();
-    Workspace ws;
+    Workspace ws = car.make_workspace();
     const SimulationResult r = simulate(car, c.initial ? *c.initial : car.centred_equilibrium(ws), c.simulation);
     ReferenceTrace t;
     for (double time = 0.0; time <= r.sim_time + 1e-12; time += a.every) t.abscissa.push_back(time);

@@ -25,7 +25,7 @@ FreightCar tangent_car(const VehicleParams& p, std::shared_ptr<const ContactTabl
 
 State disturbed(const FreightCar& car, double offset) {
   using namespace layout;
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   State x = car.centred_equilibrium(ws);
   for (int k : {kWheelsetBase[0] + kWsLateral, kWheelsetBase[1] + kWsLateral,
                 kTruckBase[0] + kTrLateral})

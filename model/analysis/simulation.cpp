@@ -134,7 +134,8 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.message = "quasi-static rails (zero rail damping) need the rk4 or rk4-thesis integrator";
     return r;
   }
-  Workspace ws_step, ws_obs, ws_events;  // the friction events evaluate the derivatives on their own
+  Workspace ws_step = car.make_workspace(), ws_obs = car.make_workspace();
+  Workspace ws_events = car.make_workspace();  // the friction events evaluate the derivatives on their own
   ws_obs.warm_start_contact = true;  // samples a few ms apart: fewer contact passes
   auto rhs = [&](double t, const State& x, State& dx) { return car.derivatives(t, x, dx, ws_step); };
   auto fail = [&](RunStatus s, const Workspace& ws, double t) {

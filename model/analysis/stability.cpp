@@ -88,7 +88,7 @@ FreightCar linearised_car(const VehicleParams& params, const ContactTable& table
 }
 
 StateMatrix state_matrix(const FreightCar& car) {
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   Eigen::Matrix<double, kStateCount, kStateCount> J;
   State fp, fm;

@@ -35,7 +35,7 @@ namespace {
 TEST(DerivativeAllocation, TheDerivativeFunctionAllocatesNothing) {
   const CurveEntryCase c = testing::catalog_case("baseline");
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   State dx;
   ASSERT_TRUE(car.derivatives(0.0, x0, dx, ws));  // warm up whatever is cached

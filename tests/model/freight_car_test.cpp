@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <optional>
 #include <random>
 
 #include "analysis/simulation.hpp"
@@ -32,7 +33,7 @@ SimulationOptions short_run(double duration) {
 TEST(FreightCarTangent, CentredEquilibriumStaysAtRest) {
   const CurveEntryCase c = testing::catalog_case("baseline");
   const FreightCar car = tangent_car(c);
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   // The rails carry the outward push of the conical treads: N sin(delta) / k_T, about 64 um.
   EXPECT_GT(x0[kWheelsetBase[0] + kWsRailLeft], 1e-5);
@@ -71,7 +72,7 @@ State mirror(const State& x) {
 TEST(FreightCarTangent, MirroredInitialConditionGivesMirroredResponse) {
   const CurveEntryCase c = testing::catalog_case("baseline");
   const FreightCar car = tangent_car(c);
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   State x0 = car.centred_equilibrium(ws);
   // The lead truck and its wheelsets displaced together (the primary is nearly rigid),
   // the trailing truck warped, the carbody rolled and yawing.
@@ -280,7 +281,7 @@ TEST(FreightCarStiffness, GeneralizedStiffnessIsSymmetric) {
   M(15, 15) = p.carbody_roll_inertia + 2 * p.bolster_roll_inertia + mC * (hT - hC) * (hT - hC) +
               2 * mB * hT * hT;
   M(16, 16) = p.carbody_yaw_inertia + 2 * mB * L * L;
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = State::Zero();
   State f0, f1;
   ASSERT_TRUE(car.derivatives(0.0, x0, f0, ws));
@@ -313,11 +314,12 @@ namespace {
 TEST(FreightCarRails, QuasiStaticRailsSatisfyTheirForceBalance) {
   const CurveEntryCase c = testing::catalog_case("baseline");
   const FreightCar damped = tangent_car(c);
-  Workspace ws;
+  Workspace ws = damped.make_workspace();
   const State x_damped = damped.centred_equilibrium(ws);
   CurveEntryCase q = c;
   q.vehicle.rail_lateral_damping = 0.0;
   const FreightCar quasi = tangent_car(q);
+  ws = quasi.make_workspace();  // a workspace serves the car that made it
   State x = x_damped, dx;
   // Displace the lead truck with its wheelsets (the primary is nearly rigid) so that its
   // rails differ from the trailing truck's.
@@ -339,6 +341,62 @@ TEST(FreightCarRails, QuasiStaticRailsSatisfyTheirForceBalance) {
   EXPECT_EQ(simulate(quasi, x, o).status, RunStatus::integrator_failure);
   o.integrator = IntegratorKind::rk4;
   EXPECT_EQ(simulate(quasi, x, o).status, RunStatus::ok);
+}
+
+// A state with large lateral creepages: the lead truck and its wheelsets 3 mm over and
+// moving outward together at 0.1 m/s.
+State creeping_state() {
+  State x = State::Zero();
+  for (int base : {kWheelsetBase[0], kWheelsetBase[1]}) {
+    x[base + kWsLateral] = 3e-3;
+    x[base + kWsLateralRate] = 0.1;
+  }
+  x[kTruckBase[0] + kTrLateral] = 3e-3;
+  x[kTruckBase[0] + kTrLateralRate] = 0.1;
+  return x;
+}
+
+// Cars that differ only in the friction coefficient give their contact solutions
+// bit-identical inputs (geometry, motion, loads) in the same state: a contact memo keyed on
+// the car's address would serve a car built where another had been the old car's forces.
+TEST(FreightCarWorkspace, IsRefusedByAnotherCarBuiltAtTheSameAddress) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  CurveEntryCase slippery = c;
+  slippery.vehicle.friction_coefficient = 0.1;
+  const State x = creeping_state();
+  std::optional<FreightCar> car;
+  car.emplace(tangent_car(c));
+  const FreightCar* address = &*car;
+  Workspace ws = car->make_workspace();
+  State dx;
+  ASSERT_TRUE(car->derivatives(0.0, x, dx, ws)) << to_string(ws.status);
+  const double dry = dx[kWheelsetBase[0] + kWsLateralRate];
+  car.reset();
+  car.emplace(tangent_car(slippery));
+  ASSERT_EQ(&*car, address);
+  EXPECT_DEATH(car->derivatives(0.0, x, dx, ws), "broken invariant: a Workspace made by car");
+  EXPECT_DEATH(car->centred_equilibrium(ws), "broken invariant");
+  // With its own workspace the new car computes its own, saturated, creep forces.
+  Workspace own = car->make_workspace();
+  ASSERT_TRUE(car->derivatives(0.0, x, dx, own));
+  EXPECT_GT(std::abs(dx[kWheelsetBase[0] + kWsLateralRate] - dry), 1e-3 * std::abs(dry));
+}
+
+TEST(FreightCarWorkspace, ServesTheCarThatMadeItAndItsCopiesButNoOtherCar) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  const FreightCar car = tangent_car(c);
+  const FreightCar copy = car;  // the same model
+  const State x = creeping_state();
+  Workspace ws = car.make_workspace();
+  Workspace fresh = copy.make_workspace();
+  State a, b;
+  ASSERT_TRUE(car.derivatives(0.0, x, a, ws));
+  ASSERT_TRUE(copy.derivatives(0.0, x, b, ws));  // answered from the memo
+  EXPECT_TRUE((a.array() == b.array()).all());
+  ASSERT_TRUE(copy.derivatives(0.0, x, b, fresh));
+  EXPECT_TRUE((a.array() == b.array()).all());
+  const FreightCar twin = tangent_car(c);  // the same parameters, but built anew
+  EXPECT_DEATH(twin.derivatives(0.0, x, a, ws), "broken invariant");
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ TEST(ProfileTable, WornNorthAmericanPairRunsInACase) {
   EXPECT_GT(t.y_max(), 0.01);  // a conformal worn pair: a wide table
   EXPECT_GT(*equivalent_conicity(t, 3e-3), 0.0);
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   State dx;
   EXPECT_TRUE(car.derivatives(0.0, car.centred_equilibrium(ws), dx, ws));
 }

@@ -25,7 +25,7 @@ BaselineRun run_baseline(IntegratorKind kind, double dt, double rtol = 1e-6) {
   c.simulation.thesis_on_flange_step = dt / 4;
   c.simulation.adaptive.relative_tolerance = rtol;
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   BaselineRun r;
   r.result = simulate(car, car.centred_equilibrium(ws), c.simulation);
   r.summary = summarize_curving(r.result.samples);
@@ -71,7 +71,7 @@ TEST(BaselineCurveEntry, BdfWithoutEventsMissesTheLeadFlangeForce) {
   CurveEntryCase c = testing::catalog_case("baseline");
   c.simulation.stiff.events = false;
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const SimulationResult r = simulate(car, car.centred_equilibrium(ws), c.simulation);
   ASSERT_EQ(r.status, RunStatus::ok) << r.message;
   const BaselineRun b = run_baseline(IntegratorKind::bdf, 1e-3);
@@ -87,7 +87,7 @@ TEST(CoulombCurveEntry, BdfStopsAtStickSlipAndAgreesWithFineRk4) {
   c.simulation.output_interval = 0.01;
   const FreightCar car = c.make_car();
   EXPECT_EQ(car.event_count(), 8 + 2 * 4);
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   SimulationOptions bo = c.simulation, ro = c.simulation;
   bo.integrator = IntegratorKind::bdf;
@@ -132,7 +132,7 @@ TEST(BaselineCurveEntry, AdaptiveConvergesAsTheToleranceTightens) {
 TEST(BaselineCurveEntry, SteadyCurvingIsInLateralEquilibrium) {
   CurveEntryCase c = testing::catalog_case("baseline");
   const FreightCar car = c.make_car();
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const SimulationResult r = simulate(car, car.centred_equilibrium(ws), c.simulation);
   ASSERT_EQ(r.status, RunStatus::ok) << r.message;
   State dx;

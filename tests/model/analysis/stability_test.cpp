@@ -121,7 +121,7 @@ TEST(LinearStability, CarbodyLateralAndRollOnTheSecondaryMatchAHandCalculation) 
 }
 
 Eigen::MatrixXd jacobian(const FreightCar& car, const std::vector<int>& states) {
-  Workspace ws;
+  Workspace ws = car.make_workspace();
   const State x0 = car.centred_equilibrium(ws);
   const int n = static_cast<int>(states.size());
   Eigen::MatrixXd J(n, n);
