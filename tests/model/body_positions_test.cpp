@@ -1,0 +1,50 @@
+// Phase 1 of the derivative (model/body_positions.cpp): where the bodies are on the track.
+#include "derivative_phases.hpp"
+
+#include <gtest/gtest.h>
+
+namespace truckopt::phases {
+namespace {
+
+TEST(LocateBodies, PutsTrucksAtPlusMinusLAndWheelsetsAtPlusMinusBAroundThem) {
+  TrackLayout layout;
+  layout.tangent_length = 1000.0;
+  VehicleParams p;
+  p.half_truck_spacing = 5.0;
+  p.half_wheelbase = 0.85;
+  BodyPositions bodies;
+  double s[kWheelsetCount];
+  locate_bodies(Track(layout), p, 100.0, 20.0, bodies, s);
+  EXPECT_DOUBLE_EQ(s[0], 105.85);
+  EXPECT_DOUBLE_EQ(s[1], 104.15);
+  EXPECT_DOUBLE_EQ(s[2], 95.85);
+  EXPECT_DOUBLE_EQ(s[3], 94.15);
+  for (int i = 0; i < kWheelsetCount; ++i) EXPECT_EQ(bodies.sigma[i], i % 2 == 0 ? 1.0 : -1.0);
+  // On tangent track nothing is curved, canted or offset.
+  EXPECT_EQ(bodies.carbody.cant_deficiency, 0.0);
+  EXPECT_EQ(bodies.truck_in_carbody[0].offset, 0.0);
+  EXPECT_EQ(bodies.wheelset_in_truck[3].heading, 0.0);
+}
+
+TEST(LocateBodies, GivesEachBodyTheCantDeficiencyOfItsOwnPositionOnTheCurve) {
+  TrackLayout layout;
+  layout.tangent_length = 0.0;
+  layout.curve_length = 1000.0;
+  layout.curvature = 1.0 / 700.0;
+  layout.superelevation = 0.02;
+  VehicleParams p;
+  p.half_truck_spacing = 5.0;
+  p.half_wheelbase = 0.85;
+  BodyPositions bodies;
+  double s[kWheelsetCount];
+  const double V = 20.0;
+  locate_bodies(Track(layout), p, 500.0, V, bodies, s);
+  const double phi_d = V * V * layout.curvature / kGravity - layout.superelevation;  // eq. 2.12
+  EXPECT_NEAR(bodies.carbody.cant_deficiency, phi_d, 1e-15);
+  EXPECT_NEAR(bodies.wheelset[2].cant_deficiency, phi_d, 1e-15);
+  // A truck on a circle sits inside the carbody's tangent by the versine L^2 rho / 2.
+  EXPECT_NEAR(std::abs(bodies.truck_in_carbody[0].offset), 0.5 * 25.0 / 700.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace truckopt::phases
