@@ -6,19 +6,25 @@
 namespace truckopt::phases {
 namespace {
 
-TEST(LocateBodies, PutsTrucksAtPlusMinusLAndWheelsetsAtPlusMinusBAroundThem) {
-  TrackLayout layout;
-  layout.tangent_length = 1000.0;
+// The bodies of a car with L = 5 m, b = 0.85 m whose carbody centre is at 500 m.
+BodyPositions locate(const TrackLayout& layout, double V, double* s) {
   VehicleParams p;
   p.half_truck_spacing = 5.0;
   p.half_wheelbase = 0.85;
   BodyPositions bodies;
+  locate_bodies(Track(layout), p, 500.0, V, bodies, s);
+  return bodies;
+}
+
+TEST(LocateBodies, PutsTrucksAtPlusMinusLAndWheelsetsAtPlusMinusBAroundThem) {
+  TrackLayout layout;
+  layout.tangent_length = 1000.0;
   double s[kWheelsetCount];
-  locate_bodies(Track(layout), p, 100.0, 20.0, bodies, s);
-  EXPECT_DOUBLE_EQ(s[0], 105.85);
-  EXPECT_DOUBLE_EQ(s[1], 104.15);
-  EXPECT_DOUBLE_EQ(s[2], 95.85);
-  EXPECT_DOUBLE_EQ(s[3], 94.15);
+  const BodyPositions bodies = locate(layout, 20.0, s);
+  EXPECT_DOUBLE_EQ(s[0], 505.85);
+  EXPECT_DOUBLE_EQ(s[1], 504.15);
+  EXPECT_DOUBLE_EQ(s[2], 495.85);
+  EXPECT_DOUBLE_EQ(s[3], 494.15);
   for (int i = 0; i < kWheelsetCount; ++i) EXPECT_EQ(bodies.sigma[i], i % 2 == 0 ? 1.0 : -1.0);
   // On tangent track nothing is curved, canted or offset.
   EXPECT_EQ(bodies.carbody.cant_deficiency, 0.0);
@@ -32,13 +38,9 @@ TEST(LocateBodies, GivesEachBodyTheCantDeficiencyOfItsOwnPositionOnTheCurve) {
   layout.curve_length = 1000.0;
   layout.curvature = 1.0 / 700.0;
   layout.superelevation = 0.02;
-  VehicleParams p;
-  p.half_truck_spacing = 5.0;
-  p.half_wheelbase = 0.85;
-  BodyPositions bodies;
   double s[kWheelsetCount];
   const double V = 20.0;
-  locate_bodies(Track(layout), p, 500.0, V, bodies, s);
+  const BodyPositions bodies = locate(layout, V, s);
   const double phi_d = V * V * layout.curvature / kGravity - layout.superelevation;  // eq. 2.12
   EXPECT_NEAR(bodies.carbody.cant_deficiency, phi_d, 1e-15);
   EXPECT_NEAR(bodies.wheelset[2].cant_deficiency, phi_d, 1e-15);
