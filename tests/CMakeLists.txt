@@ -36,14 +36,6 @@ file(GLOB_RECURSE DESIGN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/des
 # model test builds with the objectives tests.
 set(MODEL_TESTS_NEEDING_OBJECTIVES ${CMAKE_CURRENT_SOURCE_DIR}/model/analysis/simulation_test.cpp)
 list(REMOVE_ITEM MODEL_TESTS ${MODEL_TESTS_NEEDING_OBJECTIVES})
-# Problems tests that still name vehicle parameters by their case-file path
-# (vehicle_parameter in design/input/config.hpp) build with the design tests until that
-# lookup lives in model/.
-set(PROBLEMS_TESTS_NEEDING_DESIGN
-    ${CMAKE_CURRENT_SOURCE_DIR}/problems/calibration_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/problems/curving_problem_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/problems/design_space_test.cpp)
-list(REMOVE_ITEM PROBLEMS_TESTS ${PROBLEMS_TESTS_NEEDING_DESIGN})
 
 # Slow: long simulations (the convergence studies of the baseline run), optimisation and
 # calibration runs, the thesis studies and the command-line runs of whole studies.
@@ -52,10 +44,10 @@ truckopt_test_executable(truckopt_objectives_tests
   SOURCES ${OBJECTIVES_TESTS} ${MODEL_TESTS_NEEDING_OBJECTIVES} LIBRARIES truckopt_objectives
   SLOW "BaselineCurveEntry.*:CoulombCurveEntry.*")
 truckopt_test_executable(truckopt_problems_tests SOURCES ${PROBLEMS_TESTS} LIBRARIES truckopt_problems
-  SLOW "ParetoFront.PagmosZdtProblemsReach95PercentOfTheTrueHypervolume")
+  SLOW "ParetoFront.PagmosZdtProblemsReach95PercentOfTheTrueHypervolume:Calibration.*")
 truckopt_test_executable(truckopt_design_tests
-  SOURCES ${DESIGN_TESTS} ${PROBLEMS_TESTS_NEEDING_DESIGN} LIBRARIES truckopt_design
-  SLOW "Calibration.*:CalibrateCommand.*:ParetoCommand.*:OptimizeCommand.*:Chapter3/ThesisStudy.*")
+  SOURCES ${DESIGN_TESTS} LIBRARIES truckopt_design
+  SLOW "CalibrateCommand.*:ParetoCommand.*:OptimizeCommand.*:Chapter3/ThesisStudy.*")
 
 # The CLI tests run the real executable.
 add_dependencies(truckopt_design_tests truckopt)

@@ -1,6 +1,5 @@
 // Calibration (problems/calibration.cpp) against a known answer: traces simulated with the
 // Coulomb truck of Table 2, 2 % noise added, and the breakouts fitted from 50 % off.
-// (Built with the design tests: it names parameters by case-file path, vehicle_parameter.)
 #include "calibration.hpp"
 
 #include <gtest/gtest.h>
@@ -8,9 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "input/case_reader.hpp"
-#include "input/case_schema.hpp"
-#include "support/cases.hpp"
+#include "support/parameters.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
@@ -20,7 +18,7 @@ DesignVariable breakout(const std::string& name, const std::string& path, double
   DesignVariable v;
   v.name = name;
   v.path = path;
-  v.parameter = &vehicle_parameter(path);
+  v.parameter = &testing::parameter_at(path);
   v.lower = lower;
   v.upper = upper;
   v.log_scale = true;
@@ -29,13 +27,13 @@ DesignVariable breakout(const std::string& name, const std::string& path, double
 }
 
 // The whole curve entry: 0.2 s of tangent, the spiral to 3.2 s, the curve to 6 s.
-CalibrationTarget noisy_target(const CurveEntryCase& c, double noise, unsigned seed) {
+CalibrationTarget noisy_target(const testing::ThesisCase& c, double noise, unsigned seed) {
   CalibrationTarget t;
   t.scenario.name = "spiral entry";
   t.scenario.track = c.track;
   t.scenario.run = c.run;
   t.scenario.simulation = c.simulation;
-  t.scenario.contact = std::make_shared<const ContactTable>(c.contact_table, c.contact.flange_contact_angle);
+  t.scenario.contact = std::make_shared<const ContactTable>(c.contact_table, c.flange_contact_angle);
   for (int i = 0; i <= 600; ++i) t.abscissa.push_back(0.01 * i);
   for (const char* name : {"ws1_aoa", "ws1_lateral", "truck1_warp", "truck1_yaw"}) t.channels.push_back(find_channel(name));
   t.values = simulated_channels(c.vehicle, t);
@@ -52,7 +50,7 @@ CalibrationTarget noisy_target(const CurveEntryCase& c, double noise, unsigned s
 }
 
 TEST(Calibration, RecoversTheWarpBreakoutAndReportsTheUnslippedWedgeUndetermined) {
-  CurveEntryCase c = testing::catalog_case("coulomb", {});
+  testing::ThesisCase c = testing::coulomb_case();
   // The fit's 100-odd runs on the stiff integrator (0.03 s a run where the case's
   // Dormand-Prince takes 0.5 s): the traces and the fit come from the same integrator, so
   // the known answer stays exact. Its tolerances are 1000 times the case's: integrator

@@ -6,18 +6,17 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "input/case_reader.hpp"
-#include "input/case_schema.hpp"
 #include "nlopt_solver.hpp"
-#include "support/cases.hpp"
+#include "support/parameters.hpp"
+#include "support/thesis_cars.hpp"
 
 namespace truckopt {
 namespace {
 
 std::shared_ptr<CurvingProblemSetup> radial_setup() {
-  const CurveEntryCase c = testing::catalog_case("radial");
+  const testing::ThesisCase c = testing::radial_case();
   auto var = [&](const char* name, const char* path, double lo, double hi) {
-    const VehicleParameter& parameter = vehicle_parameter(path);
+    const VehicleParameter& parameter = testing::parameter_at(path);
     return DesignVariable{name, path, lo, hi, true, parameter.get(c.vehicle), &parameter};
   };
   auto s = std::make_shared<CurvingProblemSetup>(

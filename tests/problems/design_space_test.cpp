@@ -1,21 +1,21 @@
 // Design variables and spaces (problems/design_space.cpp), with parameters found by their
-// case-file paths (design/input/case_schema.cpp).
+// case-file paths (model/vehicle_parameters.cpp).
 #include "design_space.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "input/case_reader.hpp"
-#include "input/case_schema.hpp"
-#include "support/cases.hpp"
+#include "support/parameters.hpp"
+#include "support/thesis_cars.hpp"
+#include "vehicle_parameters.hpp"
 
 namespace truckopt {
 namespace {
 
 DesignVariable shear(double baseline = 1e7) {
   return {"k_S", "vehicle.interaxle.shear_stiffness", 1e5, 1e9, true, baseline,
-          &vehicle_parameter("vehicle.interaxle.shear_stiffness")};
+          &testing::parameter_at("vehicle.interaxle.shear_stiffness")};
 }
 
 TEST(DesignVariable, LogScalingSpreadsDecadesEvenly) {
@@ -27,9 +27,9 @@ TEST(DesignVariable, LogScalingSpreadsDecadesEvenly) {
 }
 
 TEST(DesignSpace, AppliesEachVariableToItsParameter) {
-  const CurveEntryCase c = testing::catalog_case("baseline");
+  const testing::ThesisCase c = testing::baseline_case();
   DesignVariable kpx{"k_PX", "vehicle.primary.longitudinal_stiffness", 1e6, 1e9, false, 5e8,
-                     &vehicle_parameter("vehicle.primary.longitudinal_stiffness")};
+                     &testing::parameter_at("vehicle.primary.longitudinal_stiffness")};
   const DesignSpace space({shear(), kpx});
   const VehicleParams p = space.apply(c.vehicle, {0.5, 1.0});
   EXPECT_NEAR(p.interaxle_shear_stiffness, 1e7, 1e-3);
@@ -40,7 +40,9 @@ TEST(DesignSpace, AppliesEachVariableToItsParameter) {
 }
 
 TEST(DesignSpace, RejectsBadVariablesAndPaths) {
-  EXPECT_THROW(vehicle_parameter("vehicle.interaxle.stiffness"), ConfigError);
+  // An unknown path names no parameter (the case schema turns that into a ConfigError:
+  // tests/design/input/case_schema_test.cpp).
+  EXPECT_EQ(find_vehicle_parameter("vehicle.interaxle.stiffness"), nullptr);
   DesignVariable bad = shear();
   bad.lower = -1;
   EXPECT_THROW(DesignSpace({bad}), std::invalid_argument);  // log scale needs lower > 0
