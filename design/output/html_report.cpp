@@ -178,8 +178,15 @@ bool write_html_report(const std::string& run_dir) {
       if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h2>" + escape(k) + "</h2>\n" + object_table(v);
 
     std::vector<fs::path> files;
+    // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
+    // own transient files, gone when the run closes the database: not the run's files.
+    const auto transient = [](const fs::path& f) {
+      const std::string name = f.filename().string();
+      return name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
+                                 name.compare(name.size() - 4, 4, "-shm") == 0);
+    };
     for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file()) files.push_back(e.path());
+      if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const char* table : {"points.csv", "front.csv", "generations.csv"})
       if (fs::exists(dir / table))
