@@ -26,6 +26,7 @@ add_custom_target(truckopt_git_revision
 add_library(truckopt_design
   cli/calibrate_command.cpp
   cli/contact_command.cpp
+  cli/failure.cpp
   cli/interrupt.cpp
   cli/optimize_command.cpp
   cli/pareto_command.cpp
@@ -36,6 +37,7 @@ add_library(truckopt_design
   input/case.cpp
   input/case_reader.cpp
   input/case_schema.cpp
+  input/input_limits.cpp
   input/case_writer.cpp
   input/contact_source.cpp
   input/contact_table_io.cpp

@@ -1,4 +1,5 @@
 #include "cli/calibrate_command.hpp"
+#include "cli/failure.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "calibration.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
+#include "input/input_limits.hpp"
 #include "input/study.hpp"
 #include "input/trace_io.hpp"
 
@@ -102,12 +104,12 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
     else if (loss == "cauchy") s.options.loss = RobustLoss::cauchy;
     else f.fail("loss", f.raw("loss"), "expected none, huber or cauchy");
     s.options.loss_scale = f.quantity_or("loss_scale", dim::none, Bound::positive, s.options.loss_scale);
-    s.options.max_iterations = static_cast<int>(f.quantity_or("max_iterations", dim::none, Bound::positive, s.options.max_iterations));
+    s.options.max_iterations = f.whole_number_or("max_iterations", 1, kMaxIterations, s.options.max_iterations);
     s.options.relative_step = f.quantity_or("relative_step", dim::none, Bound::positive, s.options.relative_step);
     s.options.undetermined_factor = f.quantity_or("undetermined_factor", dim::none, Bound::positive, s.options.undetermined_factor);
     f.finish();
   }
-  s.options.threads = static_cast<int>(root.quantity_or("threads", dim::none, Bound::positive, 1));
+  s.options.threads = root.whole_number_or("threads", 1, kMaxThreads, 1);
   root.finish();
   return s;
 }
@@ -157,8 +159,7 @@ int run_calibrate(const CalibrateArgs& a) {
   try {
     s = read_calibration(a.study, a.overrides);
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
   try {
     const DesignSpace space(s.parameters);
@@ -233,8 +234,7 @@ int run_calibrate(const CalibrateArgs& a) {
     std::cout << "  results in " << dir.path() << "\n";
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -1,4 +1,5 @@
 #include "cli/contact_command.hpp"
+#include "cli/failure.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -65,8 +66,7 @@ int run_contact(const ContactArgs& a) {
     pair.options.max_shift = a.half_range;
     pair.options.step = a.step;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
   try {
     const ProfileTable pt = build_profile_table(pair);
@@ -117,8 +117,7 @@ int run_contact(const ContactArgs& a) {
                              dir.path());
     return 0;
   } catch (const std::exception& e) {  // profile files (ProfileFormatError) and placement
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

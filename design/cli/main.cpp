@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "input/catalog.hpp"
+#include "cli/failure.hpp"
 #include "cli/contact_command.hpp"
 #include "output/html_report.hpp"
 #include "mpi_evaluation.hpp"
@@ -21,8 +22,10 @@
 #include "cli/sweep_command.hpp"
 #include "cli/synth_command.hpp"
 
-int main(int argc, char** argv) {
-  const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
+namespace {
+
+// Runs the command the user asked for; every exception it lets out reaches main's one handler.
+int run(int argc, char** argv) {
   CLI::App app{"truckopt: freight-car curving simulation and suspension design"};
   app.require_subcommand(1);
   app.set_version_flag("--version", truckopt::tool_version());
@@ -108,7 +111,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line naming the option, as every other input error.
+    std::cerr << "truckopt: " << e.what() << "\n";
+    return 2;
   }
   if (*cat) {
     if (entry.empty()) {
@@ -132,4 +138,20 @@ int main(int argc, char** argv) {
   if (*calibrate) return truckopt::run_calibrate(ca);
   if (*sweep) return truckopt::run_sweep(sw);
   return truckopt::run_simulate(sim);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  truckopt::install_terminate_handler();
+  try {
+    const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    // Input errors exit 2, run failures (out of memory among them) 1, each one line.
+    return truckopt::report_failure(e);
+  } catch (...) {
+    std::cerr << "truckopt: internal error: an unexpected failure ended the run\n";
+    return 1;
+  }
 }

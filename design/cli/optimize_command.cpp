@@ -1,4 +1,5 @@
 #include "cli/interrupt.hpp"
+#include "cli/failure.hpp"
 #include "cli/optimize_command.hpp"
 
 #include <chrono>
@@ -110,8 +111,7 @@ int run_optimize(const OptimizeArgs& a) {
   try {
     s = read_study(a.study, a.overrides, StudyKind::optimize);
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
   try {
     const auto problem = make_curving_problem(s.setup, s.constrained);
@@ -165,8 +165,7 @@ int run_optimize(const OptimizeArgs& a) {
                              s.name, baseline, r.f, cached.computed(), cached.reused(), dir.path());
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -1,4 +1,5 @@
 #include "cli/interrupt.hpp"
+#include "cli/failure.hpp"
 #include "cli/pareto_command.hpp"
 
 #include <chrono>
@@ -130,8 +131,7 @@ int run_pareto(const ParetoArgs& a) {
   try {
     s = read_study(a.study, a.overrides, StudyKind::pareto);
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
   try {
     const auto start = std::chrono::steady_clock::now();
@@ -210,8 +210,7 @@ int run_pareto(const ParetoArgs& a) {
                              MpiSession::size(), dir.path());
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -1,9 +1,11 @@
 #include "cli/simulate_command.hpp"
+#include "cli/failure.hpp"
 
 #include <iostream>
 
 #include <fmt/format.h>
 
+#include "input/input_limits.hpp"
 #include "input/catalog.hpp"
 #include "input/case_reader.hpp"
 #include "input/case_writer.hpp"
@@ -32,6 +34,7 @@ int run_simulate(const SimulateArgs& args) {
       c.simulation.rk4_step = *args.dt;
       c.simulation.thesis_off_flange_step = *args.dt;
       c.simulation.thesis_on_flange_step = 0.25 * *args.dt;
+      check_run_size(c, source + ": --dt");
     }
     std::string why;
     if (!c.simulation.IsValid(&why)) throw ConfigError(source + ": run: " + why);
@@ -39,7 +42,7 @@ int run_simulate(const SimulateArgs& args) {
       throw ConfigError(source + ": key 'vehicle.wheel_rail.rail_lateral_damping': zero "
                         "(quasi-static rails) needs run.integrator rk4 or rk4-thesis");
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
+    std::cerr << "truckopt: " << user_message(e) << "\n";
     return 2;
   }
 
@@ -72,8 +75,7 @@ int run_simulate(const SimulateArgs& args) {
     std::cout << "  results in " << dir.path() << "\n";
     return r.status == RunStatus::ok ? 0 : 1;
   } catch (const std::exception& e) {  // contact tables built from files, output folders
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -1,4 +1,5 @@
 #include "cli/stability_command.hpp"
+#include "cli/failure.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "input/input_limits.hpp"
 #include "input/case_reader.hpp"
 #include "critical_speed.hpp"
 #include "output/html_report.hpp"
@@ -16,12 +18,17 @@ namespace truckopt {
 namespace {
 
 std::vector<double> parse_speeds(const std::string& text) {
-  std::stringstream ss(text);
+  const std::string format = "--speeds '" + text + "': expected a:b:n with 0 < a < b (m/s) and n >= 2";
+  const auto c1 = text.find(':'), c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
+  if (c2 == std::string::npos) throw ConfigError(format);
+  std::stringstream sa(text.substr(0, c1)), sb(text.substr(c1 + 1, c2 - c1 - 1));
   double a, b;
-  int n;
-  char c1, c2;
-  if (!(ss >> a >> c1 >> b >> c2 >> n) || c1 != ':' || c2 != ':' || !(0 < a && a < b) || n < 2)
-    throw ConfigError("--speeds '" + text + "': expected a:b:n with 0 < a < b (m/s) and n >= 2");
+  if (!(sa >> a) || !(sa >> std::ws).eof() || !(sb >> b) || !(sb >> std::ws).eof() || !(0 < a && a < b))
+    throw ConfigError(format);
+  // n is checked as a whole number in range before any speed is made (1e9 would fill the
+  // memory, 2.5 was truncated to 2).
+  const int n = static_cast<int>(
+      parse_whole_number("--speeds '" + text + "': n", text.substr(c2 + 1), 2, kMaxStabilitySpeeds));
   std::vector<double> v;
   for (int i = 0; i < n; ++i) v.push_back(a + (b - a) * i / (n - 1));
   return v;
@@ -69,7 +76,7 @@ int run_stability(const StabilityArgs& a) {
     if (a.method != "linear" && a.method != "nonlinear" && a.method != "both")
       throw ConfigError("--method '" + a.method + "': expected linear, nonlinear or both");
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
+    std::cerr << "truckopt: " << user_message(e) << "\n";
     return 2;
   }
   try {
@@ -143,8 +150,7 @@ int run_stability(const StabilityArgs& a) {
     std::cout << report << "\n  results in " << dir.path() << "\n";
     return 0;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -1,4 +1,5 @@
 #include "cli/sweep_command.hpp"
+#include "cli/failure.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "input/input_limits.hpp"
 #include "input/catalog.hpp"
 #include "channels.hpp"
 #include "input/case_reader.hpp"
@@ -138,6 +140,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   if (root.has("set")) {
     const YAML::Node set = root.raw("set");
     if (!set.IsMap()) root.fail("set", set, "expected a mapping of key: value");
+    const Section keys(set, root.full("set"), root.source());  // refuses a key that is not plain text
     for (const auto& kv : set) {
       if (!kv.second.IsScalar()) root.fail("set", kv.second, "expected a value");
       s.fixed.push_back(kv.first.as<std::string>() + "=" + kv.second.Scalar());
@@ -157,6 +160,18 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
                       "expected a catalog case (" + catalog_names() + ") or a case file");
   }
   if (s.keys.empty()) root.fail(grid ? "grid" : "list", doc[grid ? "grid" : "list"], "expected at least one key");
+  // The number of points is known before any is made: refuse a sweep past the limit here
+  // (a grid of four 1000-value ranges is 10^12 points).
+  {
+    double points = grid ? 1.0 : static_cast<double>(columns[0].size());
+    if (grid)
+      for (const auto& column : columns) points *= static_cast<double>(column.size());
+    if (points > static_cast<double>(kMaxSweepPoints))
+      root.fail(grid ? "grid" : "list", doc[grid ? "grid" : "list"],
+                fmt::format("{:.3g} points, more than the limit of {} a study (a fixed limit: split the sweep into "
+                            "several studies)",
+                            points, kMaxSweepPoints));
+  }
   if (grid) {
     std::vector<std::size_t> at(columns.size(), 0);
     for (;;) {
@@ -203,7 +218,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
       s.plots.push_back(plot);
     }
   }
-  s.threads = root.whole_number_or("threads", 1, 256, 1);
+  s.threads = root.whole_number_or("threads", 1, kMaxThreads, 1);
   root.finish();
   return s;
 }
@@ -349,10 +364,10 @@ int run_sweep(const StudyArgs& args) {
     s = read_sweep(args.study, args.overrides);
     cases = point_cases(s);
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
+    std::cerr << "truckopt: " << user_message(e) << "\n";
     return 2;
   } catch (const std::exception& e) {  // a case's contact table from a bad profile file
-    std::cerr << "truckopt: " << args.study << ": " << e.what() << "\n";
+    std::cerr << "truckopt: " << args.study << ": " << user_message(e) << "\n";
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -407,8 +422,7 @@ int run_sweep(const StudyArgs& args) {
     std::cout << fmt::format("{}: {} points", s.name, s.points.size()) << "\n  results in "
               << dir.path() << "\n";
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
   for (const PointResult& r : results)
     if (r.status != RunStatus::ok) return 1;

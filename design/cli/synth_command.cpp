@@ -1,6 +1,8 @@
 #include "output/html_report.hpp"
+#include "cli/failure.hpp"
 #include "cli/synth_command.hpp"
 
+#include <cstdint>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "channels.hpp"
+#include "input/input_limits.hpp"
 #include "input/case_reader.hpp"
 #include "input/case_writer.hpp"
 #include "output/run_directory.hpp"
@@ -20,6 +23,7 @@ namespace truckopt {
 int run_synth(const SynthArgs& a) {
   CurveEntryCase c;
   std::vector<const Channel*> chosen;
+  std::uint32_t seed = 1;
   try {
     c = read_case_from_cli(a.file, a.overrides);
     if (a.channels.empty()) throw ConfigError("--channels: name at least one output channel");
@@ -30,8 +34,13 @@ int run_synth(const SynthArgs& a) {
     }
     if (!(a.noise >= 0 && a.noise < 1)) throw ConfigError("--noise: expected a fraction in [0, 1)");
     if (!(a.every > 0)) throw ConfigError("--every: expected a positive number of seconds");
+    if (!(c.simulation.duration / a.every <= kMaxOutputSamples))
+      throw ConfigError(fmt::format("--every {:g}: {:.3g} samples of run.duration, more than the limit of {:.0f} "
+                                    "(a fixed limit: lengthen --every)",
+                                    a.every, c.simulation.duration / a.every, kMaxOutputSamples));
+    seed = static_cast<std::uint32_t>(parse_whole_number("--seed", a.seed, 0, kMaxSeed));
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
+    std::cerr << "truckopt: " << user_message(e) << "\n";
     return 2;
   }
   try {
@@ -42,7 +51,7 @@ int run_synth(const SynthArgs& a) {
     for (double time = 0.0; time <= r.sim_time + 1e-12; time += a.every) t.abscissa.push_back(time);
     if (t.abscissa.size() < kMinimumTraceRows)
       throw ConfigError(fmt::format("--every: {} samples; at least {} needed", t.abscissa.size(), kMinimumTraceRows));
-    std::mt19937_64 random(a.seed);
+    std::mt19937_64 random(seed);
     nlohmann::json per = nlohmann::json::object();
     for (const Channel* ch : chosen) {
       std::vector<double> v;
@@ -62,14 +71,14 @@ int run_synth(const SynthArgs& a) {
     }
     RunDirectory dir(a.out, "synth");
     dir.write("traces.csv", trace_csv(t, fmt::format("synthetic: {} with {:.3g} x RMS Gaussian noise, seed {}",
-                                                     c.name, a.noise, a.seed)));
+                                                     c.name, a.noise, seed)));
     dir.write("config.resolved.yaml", resolved_yaml(c));  // the truth
     nlohmann::json j;
     j["tool"] = tool_version();
     j["case"] = c.name;
     j["status"] = r.status == RunStatus::ok ? std::string("ok") : r.message;
     j["noise_fraction_of_rms"] = a.noise;
-    j["seed"] = a.seed;
+    j["seed"] = seed;
     j["every_s"] = a.every;
     j["samples"] = t.abscissa.size();
     j["channels"] = per;
@@ -79,8 +88,7 @@ int run_synth(const SynthArgs& a) {
                              chosen.size(), t.abscissa.size(), a.noise, dir.path());
     return r.status == RunStatus::ok ? 0 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "truckopt: " << e.what() << "\n";
-    return 2;
+    return report_command_failure(e);
   }
 }
 

@@ -12,7 +12,7 @@ struct SynthArgs {
   std::vector<std::string> overrides;  // key=value on the case
   std::vector<std::string> channels;   // output channels (objectives/channels.hpp)
   double noise = 0.02;                 // Gaussian, standard deviation as a fraction of each channel's RMS
-  unsigned seed = 1;
+  std::string seed = "1";  // as typed: a whole number from 0 to 2^32 - 1, checked by run_synth
   double every = 0.01;                 // s between samples
   std::string out;
 };

@@ -1,3 +1,4 @@
+#include "input/input_limits.hpp"
 #include "input/case_reader.hpp"
 
 #include <cmath>
@@ -170,6 +171,9 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
   }
   c.run.carbody_start_position = carbody_start_position(c.vehicle.half_truck_spacing);
   read_keys(run, "run", c);
+  // Before anything runs or any folder is made: a duration of 1e5 s or an RK4 step of
+  // 1e-12 s would otherwise run for days or fill the memory.
+  check_run_size(c, where(source, run.raw("duration")));
   run.finish();
 
   if (root.has("initial")) {

@@ -1,3 +1,4 @@
+#include "input/input_limits.hpp"
 #include "input/contact_table_io.hpp"
 
 #include <cmath>
@@ -36,6 +37,7 @@ std::string contact_table_csv(const ProfileTable& pt) {
 }
 
 ContactTableData read_contact_table_csv(const std::string& path) {
+  check_input_file(path);  // not /dev/zero, not over the size limit
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open contact table");
   ContactTableData d;

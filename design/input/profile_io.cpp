@@ -1,4 +1,5 @@
 // Profile file readers (design/input/profile_io.hpp).
+#include "input/input_limits.hpp"
 #include "input/profile_io.hpp"
 
 #include <algorithm>
@@ -74,6 +75,7 @@ class Reader {
   }
 
   std::ifstream open() const {
+    check_input_file(path_);  // not /dev/zero, not over the size limit
     std::ifstream in(path_);
     if (!in) throw ProfileFormatError(path_ + ": cannot open");
     return in;

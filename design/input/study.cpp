@@ -1,3 +1,4 @@
+#include "input/input_limits.hpp"
 #include "input/study.hpp"
 
 #include <fmt/format.h>
@@ -64,12 +65,19 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
   const std::string alg = p.text_or("algorithm", to_string(s.pareto.algorithm));
   if (!parse_multi_objective_algorithm(alg, s.pareto.algorithm))
     p.fail("algorithm", p.raw("algorithm"), "expected nsga2, moead or nspso");
-  s.pareto.population = static_cast<unsigned>(p.quantity_or("population", dim::none, Bound::positive, s.pareto.population));
+  s.pareto.population = p.whole_number_or("population", 1, kMaxPopulation, s.pareto.population);
   if (s.pareto.algorithm == MultiObjectiveAlgorithm::nsga2 && (s.pareto.population < 8 || s.pareto.population % 4))
     p.fail("population", p.raw("population"), "NSGA-II needs a multiple of 4, at least 8");
   if (s.pareto.population < 3) p.fail("population", p.raw("population"), "expected at least 3");
-  s.pareto.generations = static_cast<unsigned>(p.quantity_or("generations", dim::none, Bound::non_negative, s.pareto.generations));
-  s.pareto.seed = static_cast<unsigned>(p.quantity_or("seed", dim::none, Bound::non_negative, s.pareto.seed));
+  s.pareto.generations = p.whole_number_or("generations", 0, kMaxGenerations, s.pareto.generations);
+  // Known before anything runs: the evaluations of the whole run.
+  const double evaluations = double(s.pareto.population) * (double(s.pareto.generations) + 1.0);
+  if (evaluations > double(kMaxEvaluations))
+    p.fail("generations", p.has("generations") ? p.raw("generations") : p.raw("population"),
+           fmt::format("population x (generations + 1) is {:.0f} evaluations, more than the limit of {} a run "
+                       "(a fixed limit: split the study into several runs)",
+                       evaluations, kMaxEvaluations));
+  s.pareto.seed = p.whole_number_or("seed", 0, kMaxSeed, s.pareto.seed);
   s.pareto.penalty = p.quantity_or("penalty", dim::none, Bound::non_negative, s.pareto.penalty);
   Section ref = p.child("reference");
   for (TradeoffObjective o : setup.objectives) {
@@ -117,7 +125,11 @@ CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std
   if (sc.has("set")) {
     const YAML::Node set = sc.raw("set");
     if (!set.IsMap()) sc.fail("set", set, "expected a mapping of case keys to values");
-    for (const auto& kv : set) sets.push_back(kv.first.as<std::string>() + "=" + kv.second.as<std::string>());
+    const Section keys(set, sc.full("set"), sc.source());  // refuses a key that is not plain text
+    for (const auto& kv : set) {
+      if (!kv.second.IsScalar()) sc.fail("set", kv.second, "expected a value");
+      sets.push_back(kv.first.Scalar() + "=" + kv.second.Scalar());
+    }
   }
   // A scenario may take its track, speed and contact (new or worn profiles) from another
   // case; the car is always the study's.
@@ -218,7 +230,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
         lv.quantity_or("weight", dim::none, Bound::non_negative, setup->l_over_v_penalty_weight);
     lv.finish();
   }
-  setup->threads = static_cast<int>(root.quantity_or("threads", dim::none, Bound::positive, 1));
+  setup->threads = root.whole_number_or("threads", 1, kMaxThreads, 1);
   s.setup = setup;
   if (kind == StudyKind::optimize && root.has("solver")) {
     Section so = root.child("solver");
@@ -227,9 +239,8 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     if (!s.ipopt && !parse_nlopt_algorithm(alg, s.solver.algorithm))
       so.fail("algorithm", so.raw("algorithm"),
               "expected bobyqa, cobyla, sbplx, direct-l, crs2, isres, mlsl or ipopt");
-    s.solver.max_evaluations = static_cast<int>(
-        so.quantity_or("max_evaluations", dim::none, Bound::positive, s.solver.max_evaluations));
-    s.solver.seed = static_cast<unsigned>(so.quantity_or("seed", dim::none, Bound::non_negative, s.solver.seed));
+    s.solver.max_evaluations = so.whole_number_or("max_evaluations", 1, kMaxEvaluations, s.solver.max_evaluations);
+    s.solver.seed = so.whole_number_or("seed", 0, kMaxSeed, s.solver.seed);
     so.finish();
   }
   root.finish();

@@ -1,3 +1,4 @@
+#include "input/input_limits.hpp"
 #include "input/trace_io.hpp"
 
 #include <cmath>
@@ -134,11 +135,7 @@ ReferenceTrace parse_trace(const std::string& text, const std::string& source) {
 }
 
 ReferenceTrace read_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_trace(s.str(), path);
+  return parse_trace(read_input_file(path), path);
 }
 
 std::string trace_csv(const ReferenceTrace& t, const std::string& comment) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "input/config_error.hpp"
+#include "input/input_limits.hpp"
 
 namespace truckopt {
 
@@ -18,11 +19,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_yaml(ss.str(), path);
+  return parse_yaml(read_input_file(path), path);
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment, const std::string& source) {

@@ -38,6 +38,12 @@ class Section {
     // YAML lets a later duplicate win silently; a case file must not.
     std::set<std::string> seen;
     for (const auto& kv : node_) {
+      // yaml-cpp lets a key be a mapping or a list ("{a: 1}: 2", "? [1, 2]"); reading it as
+      // text would throw past every handler, so refuse it here, where it is.
+      if (!kv.first.IsScalar())
+        throw ConfigError(where(source_, kv.first) + ": key " +
+                          (path_.empty() ? std::string("at the top level") : "in '" + path_ + "'") +
+                          ": expected a plain key, got a " + (kv.first.IsSequence() ? "list" : "mapping"));
       const std::string k = kv.first.as<std::string>();
       if (!seen.insert(k).second)
         throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': given twice");
@@ -63,14 +69,18 @@ class Section {
   double quantity_or(const std::string& key, Dimension d, Bound bound, double fallback) {
     return has(key) ? quantity(key, d, bound) : fallback;
   }
-  // A whole number in [lo, hi], or `fallback` when the key is absent.
-  int whole_number_or(const std::string& key, int lo, int hi, int fallback) {
+  // A whole number in [lo, hi], or `fallback` when the key is absent: the one reader of
+  // every count, budget, seed and thread number, so that 2.5 is not truncated to 2 and 1e30
+  // does not wrap (the range is checked on the double, before any cast). lo and hi must be
+  // exact in a double (below 2^53).
+  template <class Int>
+  Int whole_number_or(const std::string& key, long long lo, long long hi, Int fallback) {
     if (!has(key)) return fallback;
     const YAML::Node v = get(key);
     const double x = to_quantity(key, v, dim::none, Bound::any);
-    if (x != std::floor(x) || x < lo || x > hi)
+    if (!(x == std::floor(x) && x >= static_cast<double>(lo) && x <= static_cast<double>(hi)))
       fail(key, v, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
-    return static_cast<int>(x);
+    return static_cast<Int>(x);
   }
   std::string text(const std::string& key) {
     const YAML::Node v = get(key);

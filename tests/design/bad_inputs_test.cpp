@@ -3,6 +3,7 @@
 // key where the format has them), and no output folder (the hardening issue's check).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,6 +12,8 @@
 #include "input/case_reader.hpp"
 #include "cli/contact_command.hpp"
 #include "cli/optimize_command.hpp"
+#include "cli/pareto_command.hpp"
+#include "cli/stability_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "input/trace_io.hpp"
@@ -47,12 +50,12 @@ int refuse(const std::string& file, const fs::path& out, std::string& err) {
     a.out = out.string();
     a.no_figures = true;
     rc = run_simulate(a);
-  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0) {
+  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0 || file.rfind("pareto-", 0) == 0) {
     StudyArgs a;
     a.study = path;
     a.out = out.string();
     a.no_figures = true;
-    rc = file[0] == 's' ? run_sweep(a) : run_optimize(a);
+    rc = file[0] == 's' ? run_sweep(a) : file[0] == 'o' ? run_optimize(a) : run_pareto(a);
   } else if (file.rfind("profile-", 0) == 0) {
     ContactArgs a;
     a.wheel = path;
@@ -92,6 +95,48 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
     EXPECT_NE(err.find(b.expected), std::string::npos) << "expected: " << b.expected << "\n got: " << err;
     EXPECT_FALSE(fs::exists(out)) << "an output folder was left behind";
   }
+}
+
+// Too big to commit: a case of 17 MiB (a valid case followed by a long list under an unknown
+// key) is refused by its size before any YAML is parsed.
+TEST(BadInputs, AFileOverTheSizeLimitIsRefusedBeforeItIsParsed) {
+  const testing::TempFolder dir;
+  const fs::path big = dir / "case-oversized.yaml";
+  {
+    std::ifstream base("tests/data/bad/case-bad-integrator.yaml");
+    std::ofstream o(big);
+    o << base.rdbuf() << "padding:\n";
+    const std::string item = "  - 0123456789012345678901234567890123456789012345678901234567890123456789\n";
+    for (std::size_t n = 0; n < (17u << 20) / item.size(); ++n) o << item;
+  }
+  const fs::path out = dir / "out";
+  ::testing::internal::CaptureStderr();
+  SimulateArgs a;
+  a.file = big.string();
+  a.out = out.string();
+  a.no_figures = true;
+  EXPECT_EQ(run_simulate(a), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(big.string() + ": "), std::string::npos) << err;
+  EXPECT_NE(err.find("more than the limit of 16 MiB for an input file"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// /dev/zero never ends: as a case it is refused at once, not read until memory runs out.
+TEST(BadInputs, ADeviceAsACaseIsRefusedAsNotARegularFile) {
+  if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero here";
+  const testing::TempFolder dir;
+  const fs::path out = dir / "out";
+  ::testing::internal::CaptureStderr();
+  StabilityArgs a;
+  a.file = "/dev/zero";
+  a.out = out.string();
+  a.no_figures = true;
+  EXPECT_EQ(run_stability(a), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err, "truckopt: /dev/zero: not a regular file (expected a text file)\n");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -69,5 +69,43 @@ TEST(CalibrateCommand, SynthThenCalibrateWritesTheFitAndTheCalibratedCase) {
   EXPECT_EQ(run_synth(unknown), 2);
 }
 
+TEST(SynthCommand, AFractionalOrOverflowingSeedIsRefusedInOneLineBeforeAnyFolder) {
+  const testing::TempFolder dir;
+  SynthArgs s;
+  s.channels = {"ws1_aoa"};
+  s.out = (dir / "synth").string();
+  for (const char* seed : {"2.5", "-1", "99999999999999999999"}) {
+    s.seed = seed;
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(run_synth(s), 2) << seed;
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+              std::string("truckopt: --seed '") + seed + "': expected a whole number from 0 to 4294967295\n");
+    EXPECT_FALSE(fs::exists(dir / "synth"));
+  }
+}
+
+TEST(CalibrateCommand, AFractionalIterationBudgetIsRefusedNamingTheKey) {
+  const testing::TempFolder dir;
+  std::string study = kStudy;
+  study.replace(study.find("max_iterations: 4"), 17, "max_iterations: 2.5");
+  std::ofstream(dir / "study.yaml") << study;
+  fs::create_directories(dir / "synth");
+  {
+    std::ofstream t(dir / "synth" / "traces.csv");
+    t << "time [s],ws1_aoa [rad]\n";
+    for (int i = 0; i < 100; ++i) t << 0.01 * i << "," << 0.001 * (i % 7) << "\n";
+  }
+  CalibrateArgs a;
+  a.study = (dir / "study.yaml").string();
+  a.out = (dir / "run").string();
+  a.no_figures = true;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_calibrate(a), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("key 'fit.max_iterations': expected a whole number from 1 to 100000, got '2.5'"),
+            std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+}
+
 }  // namespace
 }  // namespace truckopt

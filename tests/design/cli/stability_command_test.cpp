@@ -48,5 +48,21 @@ TEST(StabilityCommand, BadSpeedRangeExitsWithCodeTwo) {
   EXPECT_EQ(run_stability(a), 2);
 }
 
+TEST(StabilityCommand, ASpeedCountPastTheLimitOrFractionalIsRefusedBeforeAnyFolder) {
+  const testing::TempFolder dir;
+  StabilityArgs a;
+  a.out = (dir / "stability").string();
+  a.no_figures = true;
+  for (const char* speeds : {"1:2:1e9", "10:50:2.5", "10:50:-3", "10:50:x"}) {
+    a.speeds = speeds;
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(run_stability(a), 2) << speeds;
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, std::string("truckopt: --speeds '") + speeds + "': n '" + std::string(speeds).substr(std::string(speeds).rfind(':') + 1) +
+                       "': expected a whole number from 2 to 10000\n");
+    EXPECT_FALSE(std::filesystem::exists(a.out));
+  }
+}
+
 }  // namespace
 }  // namespace truckopt
