@@ -37,9 +37,9 @@ std::string contact_table_csv(const ProfileTable& pt) {
 }
 
 ContactTableData read_contact_table_csv(const std::string& path) {
-  check_input_file(path);  // not /dev/zero, not over the size limit
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open contact table");
+  check_input_file(path);  // not /dev/zero, not over the size limit
   ContactTableData d;
   std::string line;
   int line_no = 0;

@@ -1,4 +1,5 @@
 // Profile file readers (design/input/profile_io.hpp).
+#include "input/config_error.hpp"
 #include "input/input_limits.hpp"
 #include "input/profile_io.hpp"
 
@@ -75,9 +76,13 @@ class Reader {
   }
 
   std::ifstream open() const {
-    check_input_file(path_);  // not /dev/zero, not over the size limit
     std::ifstream in(path_);
     if (!in) throw ProfileFormatError(path_ + ": cannot open");
+    try {
+      check_input_file(path_);  // not /dev/zero, not over the size limit
+    } catch (const ConfigError& e) {
+      throw ProfileFormatError(e.what());
+    }
     return in;
   }
 
