@@ -1,0 +1,75 @@
+// The truckopt executable's top level (design/cli/main.cpp): every refusal, from CLI11 or a
+// command, is one line on stderr with exit code 2, and no output folder is made.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "support/files.hpp"
+
+#ifdef TRUCKOPT_EXE
+namespace truckopt {
+namespace {
+
+struct Refusal {
+  int exit_code;
+  std::string err;
+};
+
+Refusal run_cli(const std::string& args, const testing::TempFolder& dir) {
+  const std::string err_file = (dir / "stderr.txt").string();
+  const std::string cmd = std::string(TRUCKOPT_EXE) + " " + args + " > /dev/null 2> " + err_file;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
+}
+
+void expect_one_line_refusal(const std::string& args, const std::string& expected) {
+  SCOPED_TRACE(args);
+  const testing::TempFolder dir;
+  const std::string out = (dir / "out").string();
+  const Refusal r = run_cli(args + " --out " + out, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("std::"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Main, ADeviceAsACaseIsRefusedInOneLine) {
+  expect_one_line_refusal("stability /dev/zero", "truckopt: /dev/zero: not a regular file");
+}
+
+TEST(Main, ABillionStabilitySpeedsAreRefusedBeforeAnyWork) {
+  expect_one_line_refusal("stability --speeds 1:2:1e9", "--speeds '1:2:1e9': n '1e9': expected a whole number from 2 to 10000");
+}
+
+TEST(Main, AFractionalSeedIsRefusedNotTruncated) {
+  expect_one_line_refusal("synth --channels ws1_aoa --seed 2.5", "--seed '2.5': expected a whole number from 0 to 4294967295");
+}
+
+TEST(Main, AnRk4StepOfAPicosecondIsRefusedByTheStepLimit) {
+  expect_one_line_refusal("simulate --integrator rk4 --dt 1e-12", "more than the limit of 10000000 a run");
+}
+
+TEST(Main, AYamlKeyThatIsAMappingIsRefusedNotAborted) {
+  const testing::TempFolder dir;
+  const std::string path = (dir / "key.yaml").string();
+  std::ofstream(path) << "{a: 1}: 2\n";
+  expect_one_line_refusal("simulate " + path, path + ":1:1: key at the top level: expected a plain key, got a mapping");
+}
+
+TEST(Main, ACommandLineErrorIsOneLine) {
+  expect_one_line_refusal("simulate --dt abc", "--dt = abc");
+}
+
+}  // namespace
+}  // namespace truckopt
+#endif
