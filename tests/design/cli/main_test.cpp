@@ -1,41 +1,23 @@
 // The truckopt executable's top level (design/cli/main.cpp): every refusal, from CLI11 or a
 // command, is one line on stderr with exit code 2, and no output folder is made.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
-#include "support/files.hpp"
+#include "support/cli.hpp"
 
 #ifdef TRUCKOPT_EXE
 namespace truckopt {
 namespace {
 
-struct Refusal {
-  int exit_code;
-  std::string err;
-};
-
-Refusal run_cli(const std::string& args, const testing::TempFolder& dir) {
-  const std::string err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(TRUCKOPT_EXE) + " " + args + " > /dev/null 2> " + err_file;
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-          std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
-}
-
 void expect_one_line_refusal(const std::string& args, const std::string& expected) {
   SCOPED_TRACE(args);
   const testing::TempFolder dir;
   const std::string out = (dir / "out").string();
-  const Refusal r = run_cli(args + " --out " + out, dir);
+  const testing::CliResult r = testing::run_cli(args + " --out " + out, dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;

@@ -14,6 +14,7 @@
 
 #include "input/catalog.hpp"
 #include "support/cases.hpp"
+#include "support/cli.hpp"
 #include "support/files.hpp"
 
 namespace truckopt {
@@ -140,19 +141,8 @@ TEST(CaseErrors, OverrideOfAnUnknownKeyIsRejected) {
 
 #ifdef TRUCKOPT_EXE
 // The command line: bad input ends with exit code 2 and one line naming file, line, key.
-struct CliResult {
-  int exit_code;
-  std::string err;
-};
-
-CliResult run_cli(const std::string& args, const testing::TempFolder& dir) {
-  const std::string err_file = (dir / "stderr.txt").string();
-  const std::string cmd = std::string(TRUCKOPT_EXE) + " " + args + " > /dev/null 2> " + err_file;
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err};
-}
+using testing::CliResult;
+using testing::run_cli;
 
 TEST(SimulateCommand, BadCaseFileExitsWithCodeTwoAndOneLine) {
   const testing::TempFolder dir;
