@@ -1,4 +1,6 @@
 // Profile file readers (design/input/profile_io.hpp).
+#include "input/config_error.hpp"
+#include "input/input_limits.hpp"
 #include "input/profile_io.hpp"
 
 #include <algorithm>
@@ -76,6 +78,11 @@ class Reader {
   std::ifstream open() const {
     std::ifstream in(path_);
     if (!in) throw ProfileFormatError(path_ + ": cannot open");
+    try {
+      check_input_file(path_);  // not /dev/zero, not over the size limit
+    } catch (const ConfigError& e) {
+      throw ProfileFormatError(e.what());
+    }
     return in;
   }
 
