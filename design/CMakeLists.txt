@@ -42,6 +42,7 @@ add_library(truckopt_design
   input/profile_io.cpp
   input/profile_table.cpp
   input/study.cpp
+  input/study_identity.cpp
   input/trace_io.cpp
   input/units.cpp
   input/yaml_document.cpp
@@ -49,6 +50,7 @@ add_library(truckopt_design
   output/html_report.cpp
   output/report.cpp
   output/run_directory.cpp
+  output/run_lock.cpp
   ${TRUCKOPT_CATALOG_CPP}
   ${TRUCKOPT_REVISION_CPP}
 )

@@ -117,7 +117,7 @@ int run_optimize(const OptimizeArgs& a) {
     const auto problem = make_curving_problem(s.setup, s.constrained);
     const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "optimize");
-    const auto db = open_evaluations(dir.path(), a.resume);
+    const auto db = open_evaluations(dir.path(), a.resume, s.identity);
     resume_on_interrupt(resume_command("optimize", a, dir.path()));
     CachedProblem cached(spread, db);
     const Progress progress(cached);

@@ -138,7 +138,7 @@ int run_pareto(const ParetoArgs& a) {
     const auto problem = make_curving_problem(s.setup, s.constrained);
     const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "pareto");
-    const auto db = open_evaluations(dir.path(), a.resume);
+    const auto db = open_evaluations(dir.path(), a.resume, s.identity);
     resume_on_interrupt(resume_command("pareto", a, dir.path()));
     CachedProblem cached(spread, db);
     const std::vector<double> baseline = cached.fitness(s.setup->space.baseline_unit());

@@ -164,6 +164,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   }
 
   std::vector<Scenario> scenarios;
+  std::vector<std::string> canonical;  // each scenario as its evaluations run it
   const YAML::Node list = root.raw("scenarios");
   if (!list.IsSequence() || list.size() == 0) root.fail("scenarios", list, "expected a list of scenarios");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -173,6 +174,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
     x.weight = sc.quantity_or("weight", dim::none, Bound::non_negative, 1.0);
     sc.finish();
+    canonical.push_back(canonical_scenario(x, c));
     scenarios.push_back(x);
     s.scenario_overrides.push_back({x.name, sets});
   }
@@ -219,6 +221,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     lv.finish();
   }
   setup->threads = static_cast<int>(root.quantity_or("threads", dim::none, Bound::positive, 1));
+  s.identity = study_identity(*setup, s.constrained, base_case, canonical);
   s.setup = setup;
   if (kind == StudyKind::optimize && root.has("solver")) {
     Section so = root.child("solver");

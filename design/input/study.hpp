@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "input/case_reader.hpp"
+#include "input/study_identity.hpp"
 #include "curving_problem.hpp"
 #include "nlopt_solver.hpp"
 #include "pagmo_solver.hpp"
@@ -34,6 +35,8 @@ struct Study {
   std::vector<double> reference;  // in the minimised objectives (critical speed as -v_c)
   // Cars to mark beside the front (e.g. the conventional truck), from other cases.
   std::vector<std::pair<std::string, VehicleParams>> marked;
+  // What decides a fitness (study_identity.hpp): evaluations.db answers only this study.
+  StudyIdentity identity;
 };
 
 // The pieces every study format shares (optimize, pareto, calibrate):

@@ -1,4 +1,5 @@
 #include "output/html_report.hpp"
+#include "output/run_lock.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -179,11 +180,12 @@ bool write_html_report(const std::string& run_dir) {
 
     std::vector<fs::path> files;
     // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
-    // own transient files, gone when the run closes the database: not the run's files.
+    // own transient files, gone when the run closes the database, and so is the folder's
+    // lock (run_lock.hpp): not the run's files.
     const auto transient = [](const fs::path& f) {
       const std::string name = f.filename().string();
-      return name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
-                                 name.compare(name.size() - 4, 4, "-shm") == 0);
+      return name == kRunLockFile || (name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
+                                 name.compare(name.size() - 4, 4, "-shm") == 0));
     };
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "output/run_lock.hpp"
+
 #ifndef TRUCKOPT_VERSION
 #define TRUCKOPT_VERSION "unknown"
 #endif
@@ -36,6 +38,7 @@ RunDirectory::RunDirectory(const std::string& path, const std::string& label) {
   std::error_code ec;
   fs::create_directories(path_, ec);
   if (ec) throw std::runtime_error(path_ + ": cannot create output folder: " + ec.message());
+  lock_ = std::make_shared<const RunFolderLock>(path_);
 }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {

@@ -1,15 +1,21 @@
 // A run's output folder. Files are written whole or not at all: each goes to a temporary
-// name in the same folder and is renamed into place.
+// name in the same folder and is renamed into place. The folder is locked while the
+// RunDirectory (or a copy) lives (run_lock.hpp): a second process is refused.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace truckopt {
 
+class RunFolderLock;
+
 class RunDirectory {
  public:
   // Creates `path` (and parents); an empty path makes a new folder runs/<time>-<label>.
+  // Throws std::runtime_error "PATH is in use by another truckopt run (pid N)" when
+  // another process holds the folder.
   RunDirectory(const std::string& path, const std::string& label);
   const std::string& path() const { return path_; }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
@@ -22,6 +28,7 @@ class RunDirectory {
 
  private:
   std::string path_;
+  std::shared_ptr<const RunFolderLock> lock_;
 };
 
 // The version and git revision this binary was built from.

@@ -65,6 +65,46 @@ TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
   EXPECT_EQ(r["best_scenarios"], s["best_scenarios"]);  // from the database's outcomes, no new runs
 }
 
+TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
+  const testing::TempFolder dir;
+  std::string text = kStudy;
+  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
+  const std::string study = (dir / "study.yaml").string();
+  std::ofstream(study) << text;
+  OptimizeArgs a;
+  a.study = study;
+  a.out = (dir / "run").string();
+  a.no_figures = true;
+  ASSERT_EQ(run_optimize(a), 0);
+  const std::string db = (dir / "run" / "evaluations.db").string();
+  const std::string recorded = read_text(dir / "run" / "summary.json");
+
+  a.resume = true;  // a changed objective, through --set
+  a.overrides = {"objective.metric=peak_flange_force"};
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_optimize(a), 2);
+  const std::string metric = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(metric, "truckopt: " + db +
+                        " was written for another study: its objective differs ('metric: wear_work' then, "
+                        "'metric: peak_flange_force' now); run again without --resume to start afresh\n");
+
+  a.overrides.clear();  // a changed bound, in the study file
+  text.replace(text.find("lower: \"1e4 lbf/ft\""), 19, "lower: \"2e4 lbf/ft\"");
+  std::ofstream(study) << text;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_optimize(a), 2);
+  const std::string bound = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(bound.find("was written for another study: its design space differs ('k_S "
+                       "vehicle.interaxle.shear_stiffness 145939"),
+            std::string::npos)
+      << bound;
+  EXPECT_EQ(std::count(bound.begin(), bound.end(), '\n'), 1) << bound;
+  EXPECT_EQ(read_text(dir / "run" / "summary.json"), recorded);  // the run stopped before any result
+
+  a.resume = false;  // starting afresh, as the message says, runs the changed study
+  EXPECT_EQ(run_optimize(a), 0);
+}
+
 TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
   if (!std::filesystem::exists("../shared/data/profiles/worn_high_mileage.prw"))
     GTEST_SKIP() << "no profiles at ../shared/data/profiles";
