@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/simulate_command.hpp"
+#include "output/run_lock.hpp"
 
 namespace truckopt {
 namespace {
@@ -103,6 +104,26 @@ TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
 
   a.resume = false;  // starting afresh, as the message says, runs the changed study
   EXPECT_EQ(run_optimize(a), 0);
+}
+
+TEST(OptimizeCommand, AFolderInUseByAnotherRunIsRefusedWithExitTwo) {
+  const testing::TempFolder dir;
+  std::string text = kStudy;
+  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
+  const std::string study = (dir / "study.yaml").string();
+  std::ofstream(study) << text;
+  OptimizeArgs a;
+  a.study = study;
+  a.out = (dir / "run").string();
+  a.no_figures = true;
+  a.resume = true;
+  std::filesystem::create_directories(a.out);
+  const RunFolderLock other(a.out);  // as another process's run would hold it
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_optimize(a), 2);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "truckopt: " + a.out + " is in use by another truckopt run (pid " + std::to_string(::getpid()) + ")\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "run" / "evaluations.db"));
 }
 
 TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
