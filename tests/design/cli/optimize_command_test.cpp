@@ -66,16 +66,26 @@ TEST(OptimizeCommand, BestYamlReproducesTheOptimisersNumbersAndResumeReuses) {
   EXPECT_EQ(r["best_scenarios"], s["best_scenarios"]);  // from the database's outcomes, no new runs
 }
 
-TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
-  const testing::TempFolder dir;
-  std::string text = kStudy;
-  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
-  const std::string study = (dir / "study.yaml").string();
-  std::ofstream(study) << text;
+// `text` (kStudy cut to one evaluation) written as dir/study.yaml, run into dir/run.
+OptimizeArgs one_evaluation_study(const testing::TempFolder& dir, const std::string& text) {
+  std::ofstream(dir / "study.yaml") << text;
   OptimizeArgs a;
-  a.study = study;
+  a.study = (dir / "study.yaml").string();
   a.out = (dir / "run").string();
   a.no_figures = true;
+  return a;
+}
+
+std::string one_evaluation_text() {
+  std::string text = kStudy;
+  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
+  return text;
+}
+
+TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
+  const testing::TempFolder dir;
+  std::string text = one_evaluation_text();
+  OptimizeArgs a = one_evaluation_study(dir, text);
   ASSERT_EQ(run_optimize(a), 0);
   const std::string db = (dir / "run" / "evaluations.db").string();
   const std::string recorded = read_text(dir / "run" / "summary.json");
@@ -91,7 +101,7 @@ TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
 
   a.overrides.clear();  // a changed bound, in the study file
   text.replace(text.find("lower: \"1e4 lbf/ft\""), 19, "lower: \"2e4 lbf/ft\"");
-  std::ofstream(study) << text;
+  std::ofstream(a.study) << text;
   ::testing::internal::CaptureStderr();
   EXPECT_EQ(run_optimize(a), 2);
   const std::string bound = ::testing::internal::GetCapturedStderr();
@@ -108,14 +118,7 @@ TEST(OptimizeCommand, AResumeOfAChangedStudyIsRefusedInOneLineWithExitTwo) {
 
 TEST(OptimizeCommand, AFolderInUseByAnotherRunIsRefusedWithExitTwo) {
   const testing::TempFolder dir;
-  std::string text = kStudy;
-  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
-  const std::string study = (dir / "study.yaml").string();
-  std::ofstream(study) << text;
-  OptimizeArgs a;
-  a.study = study;
-  a.out = (dir / "run").string();
-  a.no_figures = true;
+  OptimizeArgs a = one_evaluation_study(dir, one_evaluation_text());
   a.resume = true;
   std::filesystem::create_directories(a.out);
   const RunFolderLock other(a.out);  // as another process's run would hold it
@@ -130,15 +133,9 @@ TEST(OptimizeCommand, AScenarioCanTakeItsContactFromAnotherCase) {
   if (!std::filesystem::exists("../shared/data/profiles/worn_high_mileage.prw"))
     GTEST_SKIP() << "no profiles at ../shared/data/profiles";
   const testing::TempFolder dir;
-  std::string text = kStudy;
+  std::string text = one_evaluation_text();
   text.replace(text.find("    set: {run.integrator"), 8, "    base: worn\n    set:");
-  text.replace(text.find("max_evaluations: 6"), 18, "max_evaluations: 1");
-  const std::string study = (dir / "study.yaml").string();
-  std::ofstream(study) << text;
-  OptimizeArgs a;
-  a.study = study;
-  a.out = (dir / "run").string();
-  a.no_figures = true;
+  const OptimizeArgs a = one_evaluation_study(dir, text);
   ASSERT_EQ(run_optimize(a), 0);
   const nlohmann::json s = read_json(dir / "run" / "summary.json");
   EXPECT_EQ(s["best_scenarios"][0]["status"], "ok");
