@@ -94,6 +94,38 @@ void read_contact(Section s, const std::string& base_dir, CurveEntryCase& cc) {
   s.finish();
 }
 
+// A cant height E (the outer rail above the inner) reads as the angle asin(E / B) over the
+// bearing-point base B = 60 in, the base implied by the FRA's unbalance formula in
+// 49 CFR 213.57: Ea + Eu = 0.0007 V^2 D (E in, V mph, D degrees of curve) is E = B V^2/(g R)
+// with V^2/(g R) = (1.4667 V)^2 D / (32.174 ft/s^2 * 5729.65 ft), so
+// B = 0.0007 / (1.4667^2 / (32.174 * 5729.65)) = 60.0 in (1.524 m).
+constexpr double kCantBase = 1.524;
+
+// track.superelevation as an angle ("2 deg", rad) or a cant height ("3 in", "76 mm").
+std::optional<double> read_superelevation(Section& tr) {
+  if (!tr.has("superelevation")) return std::nullopt;
+  const YAML::Node v = tr.raw("superelevation");
+  if (v.IsScalar()) {
+    // Not an angle but a length: a cant height.
+    const auto parses_as = [&](Dimension d) -> std::optional<double> {
+      try {
+        return parse_quantity(v.Scalar(), d);
+      } catch (const std::invalid_argument&) {
+        return std::nullopt;
+      }
+    };
+    if (!parses_as(dim::none)) {
+      if (const std::optional<double> height = parses_as(dim::length)) {
+        if (!(std::fabs(*height) < kCantBase))
+          tr.fail("superelevation", v, "a cant height must be below the 60 in bearing-point base");
+        return std::asin(*height / kCantBase);
+      }
+      tr.fail("superelevation", v, "expected an angle (rad, deg) or a cant height (a length, e.g. '3 in')");
+    }
+  }
+  return tr.quantity("superelevation", dim::none, Bound::any);
+}
+
 // track: the three lengths, then the curve as degree_of_curve or radius, and the
 // superelevation if given (the speed may decide it). Returns the curvature.
 double read_track(Section& tr, CurveEntryCase& c, std::optional<double>& superelevation) {
@@ -112,7 +144,7 @@ double read_track(Section& tr, CurveEntryCase& c, std::optional<double>& superel
     c.curve.degree_of_curve = degree_of_curve_from_curvature(curvature);
   }
   c.curve.radius = curvature > 0 ? 1.0 / curvature : INFINITY;
-  superelevation = tr.optional_quantity("superelevation", dim::none, Bound::any);
+  superelevation = read_superelevation(tr);
   tr.finish();
   return curvature;
 }

@@ -88,4 +88,37 @@ const VehicleParameter& vehicle_parameter(const std::string& path) {
                     "vehicle.interaxle.shear_stiffness)");
 }
 
+const std::vector<std::string>& documented_case_paths() {
+  static const std::vector<std::string> paths = [] {
+    std::vector<std::string> p = {"name", "track.degree_of_curve", "track.radius", "track.superelevation",
+                                  "run.speed", "run.cant_deficiency", "contact.type", "contact.file",
+                                  "contact.profiles_dir", "contact.wheel", "contact.rail",
+                                  "contact.rail_gauge_side", "contact.placement", "contact.wheel_flange_back",
+                                  "initial.state"};
+    for (const CaseKey& k : case_keys()) {
+      const std::string group = k.group;
+      p.push_back(group.substr(0, group.find('.')) + "." + k.key);
+    }
+    for (const VehicleParameter& v : vehicle_parameters()) p.push_back(v.path());
+    return p;
+  }();
+  return paths;
+}
+
+std::vector<std::string> keys_displaced_by(const std::string& path, const YAML::Node& root) {
+  const auto present = [&](const char* section, const char* key) {
+    return root.IsMap() && root[section] && root[section].IsMap() && root[section][key];
+  };
+  const bool numeric_speed = present("run", "speed") && !(root["run"]["speed"].IsScalar() &&
+                                                           root["run"]["speed"].Scalar() == "balance");
+  std::vector<std::string> dropped;
+  if (path == "track.radius" && present("track", "degree_of_curve")) dropped.push_back("track.degree_of_curve");
+  if (path == "track.degree_of_curve" && present("track", "radius")) dropped.push_back("track.radius");
+  if (path == "track.superelevation" && numeric_speed && present("run", "cant_deficiency"))
+    dropped.push_back("run.cant_deficiency");
+  if (path == "run.cant_deficiency" && numeric_speed && present("track", "superelevation"))
+    dropped.push_back("track.superelevation");
+  return dropped;
+}
+
 }  // namespace truckopt

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "input/case.hpp"
 #include "quantity.hpp"
 #include "vehicle_parameters.hpp"
@@ -53,5 +55,16 @@ const std::vector<CaseKey>& case_keys();
 // (for design variables and calibration parameters); throws ConfigError naming the path
 // when there is none.
 const VehicleParameter& vehicle_parameter(const std::string& path);
+
+// Every key path a case documents, e.g. "track.superelevation": the table's keys, the
+// vehicle descriptors and the keys with interactions listed above. --set, a study's
+// set/list and a sweep may set any of them, present in the case or not.
+const std::vector<std::string>& documented_case_paths();
+
+// The keys present in `root` that setting `path` makes contradictory, to be dropped (the
+// key set explicitly wins): track.radius and track.degree_of_curve displace each other;
+// with a numeric run.speed, track.superelevation displaces run.cant_deficiency and the
+// reverse (speed and one of them determine the other).
+std::vector<std::string> keys_displaced_by(const std::string& path, const YAML::Node& root);
 
 }  // namespace truckopt

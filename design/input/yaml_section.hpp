@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "input/config_error.hpp"
+#include "input/key_suggestion.hpp"
 #include "input/units.hpp"
 
 namespace truckopt {
@@ -50,7 +51,11 @@ class Section {
     }
   }
 
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  // Asking for a key makes it known to the section, so an unread key near it is suggested.
+  bool has(const std::string& key) const {
+    asked_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
   // The mapping's keys in the order written.
   std::vector<std::string> keys() const {
     std::vector<std::string> k;
@@ -108,29 +113,15 @@ class Section {
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (!used_.count(k)) {
-        std::string best;
-        for (const std::string& u : used_)
-          if (!node_[u] && edit_distance(k, u) <= 3 && (best.empty() || edit_distance(k, u) < edit_distance(k, best)))
-            best = u;
-        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" +
-                          (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+        // The keys this section reads (asked for or read) that the mapping lacks.
+        std::vector<std::string> known;
+        std::set<std::string> asked = asked_;
+        asked.insert(used_.begin(), used_.end());
+        for (const std::string& u : asked)
+          if (!node_[u]) known.push_back(u);
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known));
       }
     }
-  }
-  // Levenshtein distance, for suggesting the key meant.
-  static std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> d(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = d[0];
-      d[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t up = d[j];
-        d[j] = std::min({d[j] + 1, d[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diagonal = up;
-      }
-    }
-    return d[b.size()];
   }
 
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -144,7 +135,7 @@ class Section {
       // A missing key is often a misspelt one: name the misspelling, where it is.
       for (const auto& kv : node_) {
         const std::string k = kv.first.as<std::string>();
-        if (!used_.count(k) && edit_distance(k, key) <= 2)
+        if (!used_.count(k) && !closest_key(k, {key}, 2).empty())
           throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key (did you mean '" +
                             key + "'?)");
       }
@@ -172,6 +163,7 @@ class Section {
   YAML::Node node_;
   std::string path_, source_;
   std::set<std::string> used_;
+  mutable std::set<std::string> asked_;  // keys has() was asked about
 };
 
 }  // namespace truckopt
