@@ -113,12 +113,15 @@ class Section {
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (!used_.count(k)) {
-        // The keys this section reads (asked for or read) that the mapping lacks.
-        std::vector<std::string> known;
+        // The keys this section reads (asked for or read) that the mapping lacks. Presence
+        // is judged from the keys written: a lookup of a missing key may leave a node behind.
+        std::set<std::string> present;
+        for (const auto& p : node_) present.insert(p.first.as<std::string>());
         std::set<std::string> asked = asked_;
         asked.insert(used_.begin(), used_.end());
+        std::vector<std::string> known;
         for (const std::string& u : asked)
-          if (!node_[u]) known.push_back(u);
+          if (!present.count(u)) known.push_back(u);
         throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known));
       }
     }

@@ -75,6 +75,23 @@ TEST(SweepCommand, GridRunsEveryCombinationAsSimulateWould) {
   EXPECT_TRUE(fs::exists(out / "point-4.yaml"));
 }
 
+// A swept key the base case omits, in both units of a superelevation.
+TEST(SweepCommand, SweepsASuperelevationTheBaseCaseOmits) {
+  const testing::TempFolder dir;
+  StudyArgs a;
+  a.study = write_study(dir, "cant.yaml", R"(name: cant
+base: baseline
+set: {run.duration: "0.5 s"}
+grid:
+  track.superelevation: ["3 in", "2 deg"]
+)").string();
+  a.out = (dir / "cant").string();
+  a.no_figures = true;
+  ASSERT_EQ(run_sweep(a), 0);
+  EXPECT_NE(read_text(dir / "cant" / "point-1.yaml").find("superelevation: 0.0500208568"), std::string::npos);
+  EXPECT_NE(read_text(dir / "cant" / "point-2.yaml").find("superelevation: 0.0349065850"), std::string::npos);
+}
+
 TEST(SweepCommand, ListZipsItsValues) {
   const testing::TempFolder dir;
   const fs::path out = dir / "list";

@@ -139,6 +139,53 @@ TEST(CaseErrors, OverrideOfAnUnknownKeyIsRejected) {
   EXPECT_NEAR(read_case(root, "b").vehicle.wheelset_mass, 80 * 4.4482216152605 / 0.3048, 1e-9);
 }
 
+
+// A cant height E reads as asin(E / 60 in), 60 in (1.524 m) the FRA's bearing-point base.
+TEST(CaseSuperelevation, ACantHeightReadsAsTheAngleOverTheBearingPointBase) {
+  const CurveEntryCase c = read_case_from_cli("", {"track.superelevation=3 in"});
+  // 3 in parses as 3 * 0.0254 m, one ulp from the literal 0.0762.
+  EXPECT_EQ(c.curve.superelevation, std::asin(3 * 0.0254 / 1.524));
+  EXPECT_NEAR(c.curve.superelevation, std::asin(0.0762 / 1.524), 1e-16);
+  EXPECT_NEAR(read_case_from_cli("", {"track.superelevation=76.2 mm"}).curve.superelevation,
+              std::asin(0.0762 / 1.524), 1e-16);
+  EXPECT_EQ(read_case_from_cli("", {"track.superelevation=2 deg"}).curve.superelevation, 2 * M_PI / 180);
+  // The resolved case writes the angle in SI.
+  EXPECT_NE(resolved_yaml(c).find("superelevation: 0.0500208568"), std::string::npos) << resolved_yaml(c);
+}
+
+TEST(CaseSuperelevation, AnotherDimensionOrATooTallCantIsRefused) {
+  EXPECT_EQ(error_of(baseline_with("  degree_of_curve: \"2.5 deg\"", "  degree_of_curve: \"2.5 deg\"\n  superelevation: 3 kg")),
+            "case.yaml:102:19: key 'track.superelevation': expected an angle (rad, deg) or a cant height "
+            "(a length, e.g. '3 in'), got '3 kg'");
+  EXPECT_NE(error_of(baseline_with("  degree_of_curve: \"2.5 deg\"", "  degree_of_curve: \"2.5 deg\"\n  superelevation: 61 in"))
+                .find("a cant height must be below the 60 in bearing-point base"),
+            std::string::npos);
+}
+
+// Setting a key the case omits: the set key wins over the cant deficiency it contradicts.
+TEST(CaseOverride, AnOmittedDocumentedKeyIsSettable) {
+  const CurveEntryCase c = read_case_from_cli("", {"track.radius=2000 ft", "track.superelevation=2 deg"});
+  EXPECT_DOUBLE_EQ(c.curve.radius, 2000 * 0.3048);
+  EXPECT_EQ(c.curve.superelevation, 2 * M_PI / 180);
+  EXPECT_EQ(c.run.speed, 15.24);
+}
+
+// Every section suggests the key meant among the keys it reads, present or not.
+TEST(CaseUnknownKey, EverySectionSuggestsTheKeyMeant) {
+  const auto suggestion = [](const std::string& from, const std::string& to) {
+    const std::string m = error_of(baseline_with(from, to));
+    const auto at = m.find("(did you mean");
+    return at == std::string::npos ? m : m.substr(at);
+  };
+  EXPECT_EQ(suggestion("  degree_of_curve:", "  degre_of_curve:"), "(did you mean 'degree_of_curve'?)");
+  EXPECT_EQ(suggestion("  degree_of_curve: \"2.5 deg\"", "  degree_of_curve: \"2.5 deg\"\n  super_elevation: 2 deg"),
+            "(did you mean 'superelevation'?)");
+  EXPECT_EQ(suggestion("  cant_deficiency:", "  cant_deficency:"), "(did you mean 'cant_deficiency'?)");
+  EXPECT_EQ(suggestion("  table_step:", "  table_stp:"), "(did you mean 'table_step'?)");
+  EXPECT_EQ(suggestion("  output_interval:", "  output_intervl:"), "(did you mean 'output_interval'?)");
+  EXPECT_EQ(suggestion("    spin_inertia:", "    spin_inertai:"), "(did you mean 'spin_inertia'?)");
+}
+
 #ifdef TRUCKOPT_EXE
 // The command line: bad input ends with exit code 2 and one line naming file, line, key.
 using testing::CliResult;
@@ -164,6 +211,15 @@ TEST(SimulateCommand, BadOverrideExitsWithCodeTwo) {
   const CliResult r = run_cli("simulate --set run.speed=fast --out " + (dir / "o2").string(), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("run.speed"), std::string::npos) << r.err;
+}
+
+TEST(SimulateCommand, SetsASuperelevationTheCaseOmitsAsACantHeight) {
+  const testing::TempFolder dir;
+  const CliResult r =
+      run_cli("simulate --set \"track.superelevation=3 in\" --no-figures --out " + (dir / "o3").string(), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(testing::read_text(dir / "o3" / "config.resolved.yaml").find("superelevation: 0.0500208568"),
+            std::string::npos);
 }
 #endif
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "input/catalog.hpp"
 #include "support/cases.hpp"
 
 namespace truckopt {
@@ -42,6 +45,17 @@ TEST(StudyDesignVariable, ABoundOnTheDomainsEdgeIsAccepted) {
   const DesignVariable dv = read_design_variable(v, base, "linear");
   EXPECT_EQ(dv.parameter, find_vehicle_parameter("vehicle.carbody.mass"));
   EXPECT_EQ(dv.baseline, base.carbody_mass);
+}
+
+// A scenario's set may give a key the base case omits, in any unit of its dimension.
+TEST(StudyScenario, SetsASuperelevationTheBaseCaseOmitsAsACantHeight) {
+  Section sc(parse_yaml("name: canted\nset: {track.superelevation: \"3 in\"}\n", "study.yaml"), "scenarios[0]",
+             "study.yaml");
+  std::vector<std::string> sets;
+  const CurveEntryCase c = read_scenario_case(sc, parse_yaml(catalog_yaml("baseline"), "baseline"), "baseline",
+                                              "study.yaml", sets);
+  EXPECT_EQ(c.curve.superelevation, std::asin(3 * 0.0254 / 1.524));
+  EXPECT_EQ(sets, std::vector<std::string>{"track.superelevation=3 in"});
 }
 
 }  // namespace

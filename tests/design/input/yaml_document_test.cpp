@@ -1,0 +1,66 @@
+// Tests of design/input/yaml_document.cpp: --set on a case document sets any documented
+// key, present or not, drops the key it contradicts, and refuses others with a suggestion.
+#include "input/yaml_document.hpp"
+
+#include <gtest/gtest.h>
+
+#include "input/catalog.hpp"
+#include "input/config_error.hpp"
+
+namespace truckopt {
+namespace {
+
+YAML::Node baseline_document() { return parse_yaml(catalog_yaml("baseline"), "<embedded baseline>"); }
+
+std::string refusal(const std::string& assignment) {
+  YAML::Node doc = baseline_document();
+  try {
+    apply_override(doc, assignment, "<embedded baseline>");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ApplyOverride, AddsADocumentedKeyTheCaseOmits) {
+  YAML::Node doc = baseline_document();
+  ASSERT_FALSE(doc["track"]["superelevation"]);
+  apply_override(doc, "track.superelevation=3 in", "<embedded baseline>");
+  EXPECT_EQ(doc["track"]["superelevation"].Scalar(), "3 in");
+  apply_override(doc, "initial.state=[0]", "<embedded baseline>");  // a section the case lacks
+  EXPECT_EQ(doc["initial"]["state"].Scalar(), "[0]");
+}
+
+TEST(ApplyOverride, TheKeySetWinsOverThePresentKeyItContradicts) {
+  YAML::Node doc = baseline_document();
+  apply_override(doc, "track.superelevation=2 deg", "s");  // with a speed: drops the cant deficiency
+  EXPECT_FALSE(doc["run"]["cant_deficiency"]);
+  apply_override(doc, "run.cant_deficiency=1 deg", "s");  // and the reverse
+  EXPECT_FALSE(doc["track"]["superelevation"]);
+  apply_override(doc, "track.radius=2000 ft", "s");
+  EXPECT_FALSE(doc["track"]["degree_of_curve"]);
+  apply_override(doc, "track.degree_of_curve=3 deg", "s");
+  EXPECT_FALSE(doc["track"]["radius"]);
+  // With run.speed: balance the superelevation and cant deficiency together give the speed.
+  apply_override(doc, "run.speed=balance", "s");
+  apply_override(doc, "track.superelevation=2 deg", "s");
+  EXPECT_TRUE(doc["run"]["cant_deficiency"]);
+}
+
+TEST(ApplyOverride, RefusesAnUndocumentedKeyWithTheNearestDocumentedOne) {
+  EXPECT_EQ(refusal("track.super_elevation=3 in"),
+            "<embedded baseline>: --set 'track.super_elevation': unknown key (did you mean 'superelevation'?)");
+  EXPECT_EQ(refusal("track.degre_of_curve=2 deg"),
+            "<embedded baseline>: --set 'track.degre_of_curve': unknown key (did you mean 'degree_of_curve'?)");
+  EXPECT_EQ(refusal("run.cant_deficency=1 deg"),
+            "<embedded baseline>: --set 'run.cant_deficency': unknown key (did you mean 'cant_deficiency'?)");
+  EXPECT_EQ(refusal("contact.table_stp=1 mm"),
+            "<embedded baseline>: --set 'contact.table_stp': unknown key (did you mean 'table_step'?)");
+  EXPECT_EQ(refusal("vehicle.carbody.mas=1 kg"),
+            "<embedded baseline>: --set 'vehicle.carbody.mas': unknown key (did you mean 'mass'?)");
+  EXPECT_EQ(refusal("track.colour=red"), "<embedded baseline>: --set 'track.colour': unknown key");
+  EXPECT_EQ(refusal("tracks.radius=1 m"), "<embedded baseline>: --set 'tracks.radius': no section 'tracks'");
+}
+
+}  // namespace
+}  // namespace truckopt
