@@ -9,7 +9,8 @@
 // handle them: name; track.degree_of_curve | track.radius and track.superelevation;
 // run.speed (a speed or "balance") and run.cant_deficiency; contact.type and the contact
 // keys that are text (file, profiles_dir, wheel, rail, rail_gauge_side, placement,
-// wheel_flange_back); initial.state.
+// wheel_flange_back); initial.state. track.superelevation is an angle or a cant height
+// (case_reader.cpp, kCantBase).
 #pragma once
 
 #include <string>
