@@ -48,23 +48,21 @@ std::string user_message(const std::exception& e) {
   return one_line(w);
 }
 
-int exit_code(const std::exception& e) {
+int exit_code(const std::exception& e, int otherwise) {
   if (dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const YAML::Exception*>(&e)) return 2;
   if ((dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const std::out_of_range*>(&e)) &&
       is_conversion_text(e.what()))
     return 2;
-  return 1;
+  if (dynamic_cast<const std::bad_alloc*>(&e)) return 1;
+  return otherwise;
 }
 
-int report_failure(const std::exception& e) {
+int report_failure(const std::exception& e, int otherwise) {
   std::cerr << "truckopt: " << user_message(e) << "\n";
-  return exit_code(e);
+  return exit_code(e, otherwise);
 }
 
-int report_command_failure(const std::exception& e) {
-  std::cerr << "truckopt: " << user_message(e) << "\n";
-  return dynamic_cast<const std::bad_alloc*>(&e) ? 1 : 2;
-}
+int report_command_failure(const std::exception& e) { return report_failure(e, 2); }
 
 void install_terminate_handler() {
   std::set_terminate([] {

@@ -184,8 +184,8 @@ bool write_html_report(const std::string& run_dir) {
     // lock (run_lock.hpp): not the run's files.
     const auto transient = [](const fs::path& f) {
       const std::string name = f.filename().string();
-      return name == kRunLockFile || (name.size() > 4 && (name.compare(name.size() - 4, 4, "-wal") == 0 ||
-                                 name.compare(name.size() - 4, 4, "-shm") == 0));
+      const std::string tail = name.size() > 4 ? name.substr(name.size() - 4) : "";
+      return name == kRunLockFile || tail == "-wal" || tail == "-shm";
     };
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());
