@@ -38,10 +38,11 @@ Measured measure(const FreightCar& car, const State& x0, const SimulationOptions
   m.seconds = 1e300;
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    m.run = simulate(car, x0, o);
+    CurvingRun r = run_curving(car, x0, o);
     m.seconds = std::min(m.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    m.run = std::move(r.simulation);
+    m.curving = r.curving;
   }
-  m.curving = summarize_curving(m.run.samples);
   return m;
 }
 

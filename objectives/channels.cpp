@@ -62,8 +62,10 @@ double channel_at(const std::vector<Observation>& samples, const Channel& c, dou
   if (samples.empty()) return 0.0;
   if (samples.size() == 1 || t <= samples.front().time) return c.value(samples.front());
   if (t >= samples.back().time) return c.value(samples.back());
-  const double dt = samples[1].time - samples[0].time;
-  const std::size_t i = std::min(samples.size() - 2, static_cast<std::size_t>((t - samples.front().time) / dt));
+  // The grid is uniform but for a shorter last interval: search, do not divide.
+  const auto after = std::upper_bound(samples.begin(), samples.end(), t,
+                                      [](double tt, const Observation& o) { return tt < o.time; });
+  const std::size_t i = static_cast<std::size_t>(after - samples.begin()) - 1;
   const double w = std::clamp((t - samples[i].time) / (samples[i + 1].time - samples[i].time), 0.0, 1.0);
   return (1.0 - w) * c.value(samples[i]) + w * c.value(samples[i + 1]);
 }

@@ -1,5 +1,7 @@
 // Curving performance of a run: the numbers a designer judges a curve entry by, per
-// wheelset (lead wheelset of the lead truck first). Pure functions of the samples.
+// wheelset (lead wheelset of the lead truck first), measured on every observation the
+// integration makes (its accepted steps and the output samples), so that they do not
+// depend on the output interval.
 #pragma once
 
 #include <array>
@@ -7,6 +9,8 @@
 #include <vector>
 
 #include "analysis/observation.hpp"
+#include "analysis/simulation.hpp"
+#include "safety.hpp"
 
 namespace truckopt {
 
@@ -20,7 +24,8 @@ struct WheelsetCurving {
   // N, largest lateral force one wheel puts on its rail, pushing it out: the flange's
   // normal force net of the creep force on the same wheel (the L of L/V)
   double peak_wheel_lateral_force = 0.0;
-  std::optional<double> first_flange_contact;  // s, first sample with a wheel on its flange
+  std::optional<double> first_flange_contact;  // s, first observation with a wheel on its flange
+  double sustained_l_over_v = 0.0;  // largest wheel L/V held for kFreightLvWindow (50 ms)
 };
 
 struct CurvingSummary {
@@ -29,7 +34,26 @@ struct CurvingSummary {
   double total_wear_work = 0.0;    // J, all wheelsets
 };
 
-// Peaks over the samples; wear work by the trapezoidal rule in distance.
+// Peaks over the observations, in time order; wear work by the trapezoidal rule in
+// distance between consecutive ones.
+class CurvingMeter {
+ public:
+  void add(const Observation& o);
+  CurvingSummary summary() const;
+
+ private:
+  CurvingSummary s_;
+  std::optional<Observation> previous_;
+  SustainedLOverV sustained_{kFreightLvWindow};
+};
+
 CurvingSummary summarize_curving(const std::vector<Observation>& samples);
+
+// A run with its curving numbers measured as it integrates.
+struct CurvingRun {
+  SimulationResult simulation;
+  CurvingSummary curving;
+};
+CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options);
 
 }  // namespace truckopt

@@ -7,30 +7,38 @@
 
 namespace truckopt {
 
+void SustainedLOverV::add(const Observation& o) {
+  if (!started_) start_ = o.time, started_ = true;
+  // Round-off of a grid's times must not drop the window's first sample.
+  const double slack = 1e-9 * std::max(1.0, o.time);
+  const bool whole_window = o.time - start_ >= window_ - slack;
+  for (int i = 0; i < kWheelsetCount; ++i)
+    for (int side = 0; side < 2; ++side) {
+      const double lv = side == 0 ? o.wheelset[i].left.l_over_v : o.wheelset[i].right.l_over_v;
+      std::deque<Point>& q = queues_[static_cast<std::size_t>(2 * i + side)];
+      while (!q.empty() && q.back().l_over_v >= lv) q.pop_back();
+      q.push_back({o.time, lv});
+      while (q.front().time < o.time - window_ - slack) q.pop_front();
+      if (!whole_window) continue;
+      double& w = worst_[static_cast<std::size_t>(2 * i + side)];
+      w = any_window_ ? std::max(w, q.front().l_over_v) : q.front().l_over_v;
+    }
+  any_window_ = any_window_ || whole_window;
+}
+
+std::array<double, kWheelsetCount> SustainedLOverV::worst() const {
+  std::array<double, kWheelsetCount> w{};
+  if (!any_window_) return w;
+  for (int i = 0; i < kWheelsetCount; ++i)
+    w[i] = std::max(worst_[static_cast<std::size_t>(2 * i)], worst_[static_cast<std::size_t>(2 * i + 1)]);
+  return w;
+}
+
 std::array<double, kWheelsetCount> sustained_l_over_v(const std::vector<Observation>& s,
                                                       double window_s) {
-  std::array<double, kWheelsetCount> worst{};
-  if (s.size() < 2) return worst;
-  const double dt = s[1].time - s[0].time;
-  const std::size_t w = std::max<std::size_t>(1, static_cast<std::size_t>(std::round(window_s / dt)) + 1);
-  for (int i = 0; i < kWheelsetCount; ++i) {
-    for (int side = 0; side < 2; ++side) {
-      // Sliding-window minimum (monotone deque of indices), its maximum over the run.
-      std::deque<std::size_t> q;
-      double best = -std::numeric_limits<double>::infinity();
-      auto lv = [&](std::size_t k) {
-        return side == 0 ? s[k].wheelset[i].left.l_over_v : s[k].wheelset[i].right.l_over_v;
-      };
-      for (std::size_t k = 0; k < s.size(); ++k) {
-        while (!q.empty() && lv(q.back()) >= lv(k)) q.pop_back();
-        q.push_back(k);
-        if (q.front() + w <= k) q.pop_front();
-        if (k + 1 >= w) best = std::max(best, lv(q.front()));
-      }
-      worst[i] = side == 0 ? best : std::max(worst[i], best);
-    }
-  }
-  return worst;
+  SustainedLOverV meter(window_s);
+  for (const Observation& o : s) meter.add(o);
+  return meter.worst();
 }
 
 double nadal_limit(double d, double mu) {

@@ -1,8 +1,9 @@
-// Derailment-safety measures of a run, pure functions of its samples (uniformly spaced in
-// time), per wheelset with the lead wheelset of the lead truck first.
+// Derailment-safety measures of a run, functions of its observations in time order (not
+// necessarily evenly spaced), per wheelset with the lead wheelset of the lead truck first.
 #pragma once
 
 #include <array>
+#include <deque>
 #include <vector>
 
 #include "analysis/observation.hpp"
@@ -17,6 +18,27 @@ namespace truckopt {
 std::array<double, kWheelsetCount> sustained_l_over_v(const std::vector<Observation>& samples,
                                                       double window_s);
 inline constexpr double kFreightLvWindow = 0.050;  // s, AAR Chapter XI
+
+// The same, observation by observation: each wheel keeps the observations of the last
+// window whose L/V no later one undercuts (a monotone queue), so a window's minimum is its
+// front. A window counts once the run has lasted a whole window.
+class SustainedLOverV {
+ public:
+  explicit SustainedLOverV(double window_s) : window_(window_s) {}
+  void add(const Observation& o);
+  std::array<double, kWheelsetCount> worst() const;  // per wheelset, 0 before a whole window
+
+ private:
+  struct Point {
+    double time, l_over_v;
+  };
+  double window_;
+  double start_ = 0.0;
+  bool started_ = false;
+  std::array<std::deque<Point>, 2 * kWheelsetCount> queues_;  // left, right of each wheelset
+  std::array<double, 2 * kWheelsetCount> worst_{};
+  bool any_window_ = false;
+};
 
 // Nadal's flange-climb limit (L/V)_N = (tan d - mu)/(1 + mu tan d) at contact angle d,
 // and the smallest margin 1 - (L/V) / (L/V)_N over the samples at which a wheel is on

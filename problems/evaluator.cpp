@@ -1,7 +1,5 @@
 #include "evaluator.hpp"
 
-#include "safety.hpp"
-
 #include <algorithm>
 #include <chrono>
 
@@ -17,12 +15,12 @@ ScenarioResult run_one(const VehicleParams& p, const Scenario& s) {
   try {
     const FreightCar car(p, Track(s.track), s.contact, s.run);
     Workspace ws = car.make_workspace();
-    const SimulationResult sim = simulate(car, car.centred_equilibrium(ws), s.simulation);
-    r.status = sim.status;
-    r.message = sim.message;
-    r.curving = summarize_curving(sim.samples);
-    for (double lv : sustained_l_over_v(sim.samples, kFreightLvWindow))
-      r.sustained_l_over_v = std::max(r.sustained_l_over_v, lv);
+    const CurvingRun run = run_curving(car, car.centred_equilibrium(ws), s.simulation);
+    r.status = run.simulation.status;
+    r.message = run.simulation.message;
+    r.curving = run.curving;
+    for (const WheelsetCurving& w : run.curving.wheelsets)
+      r.sustained_l_over_v = std::max(r.sustained_l_over_v, w.sustained_l_over_v);
   } catch (const std::exception& e) {  // a design the model refuses (non-physical values)
     r.status = RunStatus::integrator_failure;
     r.message = e.what();

@@ -52,8 +52,9 @@ int run_simulate(const SimulateArgs& args) {
       Workspace ws = car.make_workspace();
       c.initial = car.centred_equilibrium(ws);
     }
-    const SimulationResult r = simulate(car, *c.initial, c.simulation);
-    const CurvingSummary s = summarize_curving(r.samples);
+    const CurvingRun run = run_curving(car, *c.initial, c.simulation);
+    const SimulationResult& r = run.simulation;
+    const CurvingSummary& s = run.curving;
     RunDirectory dir(args.out, "simulate");
     dir.write("config.resolved.yaml", resolved_yaml(c));
     dir.write("version.txt", tool_version() + "\n");

@@ -377,11 +377,12 @@ int run_sweep(const StudyArgs& args) {
     const FreightCar car = c.make_car();
     Workspace ws = car.make_workspace();
     const State x0 = c.initial ? *c.initial : car.centred_equilibrium(ws);
-    SimulationResult r = simulate(car, x0, c.simulation);
+    CurvingRun run = run_curving(car, x0, c.simulation);
+    SimulationResult& r = run.simulation;
     PointResult& out = results[i];
     out.status = r.status;
     out.message = r.message;
-    out.curving = summarize_curving(r.samples);
+    out.curving = run.curving;
     out.sim_time = r.sim_time;
     out.wall_time = r.wall_time;
     if (!s.keep.empty()) out.kept = std::move(r.samples);

@@ -86,7 +86,7 @@ std::string describe(RunStatus s, const Workspace& ws, double t) {
 // Samples the output grid points in (t0, t1] with `state_at`, stopping on failure.
 template <class StateAt>
 bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, StateAt state_at,
-            Workspace& ws, SimulationResult& r) {
+            Workspace& ws, SimulationResult& r, const ObservationSink& sink) {
   for (;; ++next) {
     const double t = next * dt;
     if (t > t1 + 1e-12 * std::max(1.0, t1)) return true;
@@ -94,6 +94,7 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     Observation o;
     if (!observe(car, t, state_at(std::min(t, t1)), ws, o)) return false;
     r.samples.push_back(o);
+    if (sink) sink(o);
   }
 }
 
@@ -116,7 +117,7 @@ BdfOptions bdf_options(const StiffOptions& o) {
 }  // namespace
 
 SimulationResult simulate(const FreightCar& car, const State& initial,
-                          const SimulationOptions& opt) {
+                          const SimulationOptions& opt, const ObservationSink& sink) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult r;
   std::string why;
@@ -142,7 +143,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.status = s;
     r.message = describe(s, ws, t);
   };
-  const long n_samples_hint = static_cast<long>(opt.duration / opt.output_interval) + 2;
+  const long n_samples_hint = static_cast<long>(std::ceil(opt.duration / opt.output_interval)) + 2;
   r.samples.reserve(static_cast<std::size_t>(n_samples_hint));
   Observation o0;
   if (!observe(car, 0.0, initial, ws_obs, o0)) {
@@ -150,6 +151,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     return r;
   }
   r.samples.push_back(o0);
+  if (sink) sink(o0);
   long next = 1;
   const double T = opt.duration, dt_out = opt.output_interval;
 
@@ -201,9 +203,22 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       break;
     }
     if (!sample(car, next, dt_out, stepper->t_old(), stepper->t(),
-                [&](double tt) { return stepper->dense(tt); }, ws_obs, r)) {
+                [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
       fail(from_model(ws_obs.status), ws_obs, next * dt_out);
       break;
+    }
+    // The step's end, unless a grid point fell on it: for the sink always, and as the last
+    // sample when the run ends between grid points.
+    const double t = stepper->t(), last = r.samples.back().time;
+    const bool end = stepper->reached(T);
+    if ((sink || end) && t > last + 1e-9 * std::max(1.0, t)) {
+      Observation o;
+      if (!observe(car, end ? T : t, stepper->x(), ws_obs, o)) {
+        fail(from_model(ws_obs.status), ws_obs, t);
+        break;
+      }
+      if (end) r.samples.push_back(o);
+      if (sink) sink(o);
     }
   }
   stepper->finish(r.stats);

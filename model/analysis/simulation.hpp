@@ -1,7 +1,9 @@
 // A curve-entry run: integrate the freight car from an initial state over a duration and
-// sample its observations on a uniform output grid, whichever integrator steps it.
+// sample its observations on a uniform output grid ending at the end of the run, whichever
+// integrator steps it.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -57,7 +59,9 @@ const char* to_string(RunStatus s);
 struct SimulationResult {
   RunStatus status = RunStatus::ok;
   std::string message;                // human-readable reason when status != ok
-  std::vector<Observation> samples;   // at t = 0, dt, 2 dt, ... up to the end reached
+  std::vector<Observation> samples;   // at t = 0, dt, 2 dt, ... and at the end of the run
+                                      // (a shorter last interval when dt does not divide
+                                      // it); a stopped run ends at its last grid point
   double sim_time = 0.0;              // s reached
   double wall_time = 0.0;             // s of computing
   IntegratorStats stats;
@@ -66,7 +70,12 @@ struct SimulationResult {
   State final_state = State::Zero();
 };
 
+// Receives, in time order, every observation of a run: the output samples and the state
+// at the end of each accepted integrator step, so that what it measures (peaks, integrals)
+// comes from the integration and not from the output interval.
+using ObservationSink = std::function<void(const Observation&)>;
+
 SimulationResult simulate(const FreightCar& car, const State& initial,
-                          const SimulationOptions& options);
+                          const SimulationOptions& options, const ObservationSink& sink = {});
 
 }  // namespace truckopt

@@ -1,0 +1,46 @@
+// Curving numbers measured as the run integrates (objectives/curving.cpp, run_curving): the
+// output interval decides what is written, not what is measured.
+#include "curving.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/thesis_cars.hpp"
+
+namespace truckopt {
+namespace {
+
+CurvingRun run_baseline(double output_interval) {
+  testing::ThesisCase c = testing::baseline_case();
+  c.simulation.output_interval = output_interval;
+  const FreightCar car = c.make_car();
+  Workspace ws = car.make_workspace();
+  return run_curving(car, car.centred_equilibrium(ws), c.simulation);
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-30); }
+
+TEST(CurvingRun, PeaksAndWearWorkDoNotDependOnTheOutputInterval) {
+  const CurvingRun fine = run_baseline(1e-3);
+  // An interval that neither divides the run nor resolves its transients (about 0.7 s).
+  const CurvingRun coarse = run_baseline(0.7);
+  ASSERT_EQ(fine.simulation.status, RunStatus::ok) << fine.simulation.message;
+  ASSERT_EQ(coarse.simulation.status, RunStatus::ok) << coarse.simulation.message;
+  ASSERT_LT(coarse.simulation.samples.size(), 12u);
+  for (int i = 0; i < kWheelsetCount; ++i) {
+    SCOPED_TRACE("wheelset " + std::to_string(i + 1));
+    const WheelsetCurving &f = fine.curving.wheelsets[i], &c = coarse.curving.wheelsets[i];
+    EXPECT_LT(relative(c.peak_flange_force, f.peak_flange_force), 0.01);
+    EXPECT_LT(relative(c.peak_angle_of_attack, f.peak_angle_of_attack), 0.01);
+    EXPECT_LT(relative(c.peak_l_over_v, f.peak_l_over_v), 0.01);
+    EXPECT_LT(relative(c.wear_work, f.wear_work), 0.01);
+    EXPECT_LT(relative(c.sustained_l_over_v, f.sustained_l_over_v), 0.01);
+  }
+  // The samples alone, 0.7 s apart, would miss the flange-force peak of the entry.
+  const CurvingSummary from_samples = summarize_curving(coarse.simulation.samples);
+  EXPECT_LT(from_samples.peak_flange_force, fine.curving.peak_flange_force);
+}
+
+}  // namespace
+}  // namespace truckopt
