@@ -1,5 +1,6 @@
 #include "output/html_report.hpp"
 #include "output/run_lock.hpp"
+#include "output/run_directory.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -181,11 +182,11 @@ bool write_html_report(const std::string& run_dir) {
     std::vector<fs::path> files;
     // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
     // own transient files, gone when the run closes the database, and so is the folder's
-    // lock (run_lock.hpp): not the run's files.
+    // lock (run_lock.hpp) and its marker (run_directory.hpp) are the folder's: not the run's files.
     const auto transient = [](const fs::path& f) {
       const std::string name = f.filename().string();
       const std::string tail = name.size() > 4 ? name.substr(name.size() - 4) : "";
-      return name == kRunLockFile || tail == "-wal" || tail == "-shm";
+      return name == kRunLockFile || name == kRunMarkerFile || tail == "-wal" || tail == "-shm";
     };
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());

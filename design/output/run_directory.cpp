@@ -9,6 +9,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "input/config_error.hpp"
 #include "output/run_lock.hpp"
 
 #ifndef TRUCKOPT_VERSION
@@ -23,8 +24,42 @@ std::string tool_version() {
   return std::string("truckopt ") + TRUCKOPT_VERSION + " (git " + git_revision() + ")";
 }
 
-RunDirectory::RunDirectory(const std::string& path, const std::string& label) {
-  namespace fs = std::filesystem;
+namespace {
+
+namespace fs = std::filesystem;
+
+// The command an earlier run of `folder` was, from its marker; "" when there is none.
+std::string marked_command(const fs::path& folder) {
+  std::ifstream in(folder / kRunMarkerFile);
+  std::string command;
+  std::getline(in, command);
+  return command;
+}
+
+// Applies the folder rule of run_directory.hpp to `folder`, which this process has locked.
+void claim(const fs::path& folder, const std::string& command, FolderUse use) {
+  const std::string earlier = marked_command(folder);
+  std::vector<fs::path> left;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().filename() != kRunLockFile && e.path().filename() != kRunMarkerFile) left.push_back(e.path());
+  if (use == FolderUse::resume) {
+    if (!earlier.empty() && earlier != command)
+      throw ConfigError(folder.string() + ": holds a '" + earlier + "' run; --resume continues only a '" +
+                        command + "' run (give its folder, or drop --resume to start afresh)");
+    return;  // evaluation_db.cpp checks that the study is the same
+  }
+  if (earlier.empty() && !left.empty())
+    throw ConfigError(folder.string() + ": the output folder has files truckopt did not write (" +
+                      left.front().filename().string() +
+                      "); give a new or empty folder, or one of an earlier truckopt run");
+  for (const fs::path& f : left)
+    if (fs::is_regular_file(fs::symlink_status(f)) || fs::is_symlink(fs::symlink_status(f))) fs::remove(f);
+  std::ofstream(folder / kRunMarkerFile) << command << "\n";
+}
+
+}  // namespace
+
+RunDirectory::RunDirectory(const std::string& path, const std::string& label, FolderUse use) {
   if (path.empty()) {
     const std::time_t now = std::time(nullptr);
     char stamp[32];
@@ -39,6 +74,7 @@ RunDirectory::RunDirectory(const std::string& path, const std::string& label) {
   fs::create_directories(path_, ec);
   if (ec) throw std::runtime_error(path_ + ": cannot create output folder: " + ec.message());
   lock_ = std::make_shared<const RunFolderLock>(path_);
+  claim(path_, label, use);
 }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {

@@ -1,6 +1,13 @@
 // A run's output folder. Files are written whole or not at all: each goes to a temporary
 // name in the same folder and is renamed into place. The folder is locked while the
 // RunDirectory (or a copy) lives (run_lock.hpp): a second process is refused.
+//
+// One rule for reusing a folder, for every command: a folder truckopt made is marked
+// (kRunMarkerFile, naming the command) and belongs to truckopt. A new run into it first
+// removes every file an earlier run left (figures, CSVs, databases), so that nothing of
+// that run is mistaken for this one's, nor embedded in its report; `--resume` keeps them,
+// for the same command only. A folder with files truckopt did not make is refused rather
+// than cleared.
 #pragma once
 
 #include <memory>
@@ -11,12 +18,17 @@ namespace truckopt {
 
 class RunFolderLock;
 
+inline constexpr const char* kRunMarkerFile = ".truckopt-run";
+
+enum class FolderUse { fresh, resume };
+
 class RunDirectory {
  public:
-  // Creates `path` (and parents); an empty path makes a new folder runs/<time>-<label>.
-  // Throws std::runtime_error "PATH is in use by another truckopt run (pid N)" when
-  // another process holds the folder.
-  RunDirectory(const std::string& path, const std::string& label);
+  // Creates `path` (and parents); an empty path makes a new folder runs/<time>-<label>
+  // (`label` is the command). Throws std::runtime_error "PATH is in use by another truckopt
+  // run (pid N)" when another process holds the folder, and ConfigError when the folder
+  // has files truckopt did not make, or `resume` meets another command's folder.
+  RunDirectory(const std::string& path, const std::string& label, FolderUse use = FolderUse::fresh);
   const std::string& path() const { return path_; }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
   // Writes `content` to path()/name atomically.
