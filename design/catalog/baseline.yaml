@@ -107,8 +107,8 @@ run:
   # shows the settling in the body of the curve.
   duration: "6 s"
   # DECIDED: 10 ms. The thesis's program kept 105 output points a run (XPRINT(12,105));
-  # 600 here. Peak forces and wear work sampled every 10 ms differ from 1 ms sampling by
-  # less than 0.02 % (bench/README.md), and each sample costs a contact solution.
+  # 600 here. The interval sets what is written only: peaks and wear work are measured at
+  # every integrator step as well (design/README.md); each sample costs a contact solution.
   output_interval: "10 ms"
   # DECIDED: the stiff integrator, 20 times faster than the thesis's RK4 at 0.75 ms for
   # the same peak forces, angles of attack and wear work (model/README.md, "Integrators").
