@@ -96,8 +96,13 @@ std::string describe(Dimension d) {
 double parse_quantity(const std::string& text, Dimension expected) {
   const char* begin = text.c_str();
   char* end = nullptr;
+  // A NUL would end the C string before the unit ("0.3\0 m" read as 0.3 in SI).
+  if (text.find('\0') != std::string::npos) throw std::invalid_argument("a NUL byte in the value");
   const double value = std::strtod(begin, &end);
   if (end == begin) throw std::invalid_argument("expected a number, got '" + text + "'");
+  // strtod also reads C's hexadecimal numbers (0x10, 0x1p3); a case file's are decimal.
+  if (std::string(begin, static_cast<const char*>(end)).find_first_of("xX") != std::string::npos)
+    throw std::invalid_argument("expected a decimal number, got '" + text + "'");
   if (!std::isfinite(value)) throw std::invalid_argument("value is not finite: '" + text + "'");
   std::string unit(end);
   unit.erase(0, unit.find_first_not_of(" \t"));

@@ -82,7 +82,11 @@ class Section {
   Int whole_number_or(const std::string& key, long long lo, long long hi, Int fallback) {
     if (!has(key)) return fallback;
     const YAML::Node v = get(key);
-    const double x = to_quantity(key, v, dim::none, Bound::any);
+    double x = NAN;  // text, a unit or an overflow: the same message as a fraction
+    try {
+      x = to_quantity(key, v, dim::none, Bound::any);
+    } catch (const ConfigError&) {
+    }
     if (!(x == std::floor(x) && x >= static_cast<double>(lo) && x <= static_cast<double>(hi)))
       fail(key, v, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
     return static_cast<Int>(x);
