@@ -80,3 +80,12 @@ if(SQLITE3)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:truckopt>)
   set_tests_properties(Durability.KilledOptimisationResumesWithNothingLost PROPERTIES LABELS slow)
 endif()
+
+# Hostile inputs end to end (tests/hostile_inputs.sh, issue 16): each class of fault the
+# issue names, refused with its exit code (2 input, 1 run failure) in one line naming the
+# file or option, no folder left behind, every command under ulimit -v and a timeout. The
+# profiles are the shared ones beside the repository.
+add_test(NAME Hardening.HostileInputsAreRefusedInOneLine
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:truckopt>
+                 ${CMAKE_SOURCE_DIR}/../shared/data/profiles)
+set_tests_properties(Hardening.HostileInputsAreRefusedInOneLine PROPERTIES LABELS slow TIMEOUT 1200)
