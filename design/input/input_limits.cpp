@@ -13,7 +13,15 @@
 
 namespace truckopt {
 
-void check_input_file(const std::string& path) {
+namespace {
+
+std::string size_limit(std::size_t limit) {
+  return limit % (1u << 20) == 0 ? fmt::format("{} MiB", limit >> 20) : fmt::format("{} bytes", limit);
+}
+
+}  // namespace
+
+void check_input_file(const std::string& path, std::size_t limit, const char* kind) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -21,23 +29,23 @@ void check_input_file(const std::string& path) {
   // /dev/zero or a FIFO never ends, a folder has no text: refuse them before reading.
   if (!fs::is_regular_file(st)) throw ConfigError(path + ": not a regular file (expected a text file)");
   const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxInputFileBytes)
-    throw ConfigError(fmt::format("{}: {} bytes, more than the limit of {} MiB for an input file "
+  if (!ec && size > limit)
+    throw ConfigError(fmt::format("{}: {} bytes, more than the limit of {} for {} "
                                   "(a fixed limit: no case, study, trace or profile needs more)",
-                                  path, size, kMaxInputFileBytes >> 20));
+                                  path, size, size_limit(limit), kind));
 }
 
-std::string read_input_file(const std::string& path) {
-  check_input_file(path);
+std::string read_input_file(const std::string& path, std::size_t limit, const char* kind) {
+  check_input_file(path, limit, kind);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open file");
   // Read at most one byte past the cap: a file that grew after the check is still refused.
-  std::string text(kMaxInputFileBytes + 1, '\0');
+  std::string text(limit + 1, '\0');
   in.read(&text[0], static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxInputFileBytes)
-    throw ConfigError(fmt::format("{}: more than the limit of {} MiB for an input file (a fixed limit)", path,
-                                  kMaxInputFileBytes >> 20));
+  if (text.size() > limit)
+    throw ConfigError(fmt::format("{}: more than the limit of {} for {} (a fixed limit)", path,
+                                  size_limit(limit), kind));
   return text;
 }
 

@@ -13,10 +13,13 @@ namespace truckopt {
 
 struct CurveEntryCase;
 
-// An input file (case, study, calibration, trace, profile, contact table): 16 MiB. The
-// largest real inputs are profile files of a few thousand points (~100 kB); 16 MiB keeps a
-// parsed YAML tree (about 20x its text) well under a gigabyte.
+// An input file (trace, profile, contact table): 16 MiB. The largest real inputs are
+// profile files of a few thousand points (~100 kB) and traces of 10^5 rows.
 inline constexpr std::size_t kMaxInputFileBytes = 16u << 20;
+// A YAML file (case, study): 1 MiB. A case is about 6 kB, a study 3 kB; yaml-cpp's tree
+// takes about 55 times its text (measured: 670 MB for a 12 MB list), so 1 MiB keeps the
+// parse under 64 MB.
+inline constexpr std::size_t kMaxYamlFileBytes = 1u << 20;
 // Worker threads: 256, more than any machine this runs on has cores.
 inline constexpr long long kMaxThreads = 256;
 // A seed: any 32-bit unsigned value (the solvers' seed type).
@@ -44,10 +47,12 @@ inline constexpr long long kMaxStabilitySpeeds = 10000;
 
 // The whole text of an input file, refusing (ConfigError naming the path) a file that
 // cannot be opened, is not a regular file (/dev/zero, a FIFO, a folder) or is larger than
-// kMaxInputFileBytes.
-std::string read_input_file(const std::string& path);
+// `limit` bytes (`kind` names the file in the message).
+std::string read_input_file(const std::string& path, std::size_t limit = kMaxInputFileBytes,
+                            const char* kind = "an input file");
 // The same checks without reading, for readers that stream the file themselves.
-void check_input_file(const std::string& path);
+void check_input_file(const std::string& path, std::size_t limit = kMaxInputFileBytes,
+                      const char* kind = "an input file");
 
 // Refuses (ConfigError at `where`, naming the key) a run whose fixed-step integration would
 // take more than kMaxIntegrationSteps steps, or whose output would hold more than

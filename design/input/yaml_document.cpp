@@ -22,7 +22,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  return parse_yaml(read_input_file(path), path);
+  return parse_yaml(read_input_file(path, kMaxYamlFileBytes, "a YAML file"), path);
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment, const std::string& source) {

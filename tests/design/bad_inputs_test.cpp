@@ -97,7 +97,7 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
   }
 }
 
-// Too big to commit: a case of 17 MiB (a valid case followed by a long list under an unknown
+// Too big to commit: a case of 2 MiB (a valid case followed by a long list under an unknown
 // key) is refused by its size before any YAML is parsed.
 TEST(BadInputs, AFileOverTheSizeLimitIsRefusedBeforeItIsParsed) {
   const testing::TempFolder dir;
@@ -107,7 +107,7 @@ TEST(BadInputs, AFileOverTheSizeLimitIsRefusedBeforeItIsParsed) {
     std::ofstream o(big);
     o << base.rdbuf() << "padding:\n";
     const std::string item = "  - 0123456789012345678901234567890123456789012345678901234567890123456789\n";
-    for (std::size_t n = 0; n < (17u << 20) / item.size(); ++n) o << item;
+    for (std::size_t n = 0; n < (2u << 20) / item.size(); ++n) o << item;
   }
   const fs::path out = dir / "out";
   ::testing::internal::CaptureStderr();
@@ -119,7 +119,7 @@ TEST(BadInputs, AFileOverTheSizeLimitIsRefusedBeforeItIsParsed) {
   const std::string err = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find(big.string() + ": "), std::string::npos) << err;
-  EXPECT_NE(err.find("more than the limit of 16 MiB for an input file"), std::string::npos) << err;
+  EXPECT_NE(err.find("more than the limit of 1 MiB for a YAML file"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
 }
 
