@@ -1,10 +1,12 @@
 // What a physical quantity is, independent of how it is written: its SI dimension
 // (exponents of mass, length and time; angles are dimensionless) and its physical domain
-// (positive, non-negative, a closed range, or any value). Parameter descriptors carry
-// both (vehicle_parameters.hpp); input readers convert units against the dimension
-// (design/input/units.hpp) and check values and design bounds against the domain.
+// (positive, non-negative, a closed range, or any value) with, inside it, the plausible
+// range of a freight car's value. Parameter descriptors carry both (vehicle_parameters.hpp);
+// input readers convert units against the dimension (design/input/units.hpp) and check
+// values and design bounds against the plausible range; the model checks only the domain.
 #pragma once
 
+#include <limits>
 #include <string>
 
 namespace truckopt {
@@ -35,16 +37,42 @@ inline constexpr Dimension rotational_damping{1, 2, -1};  // N m s/rad
 inline constexpr Dimension angular_rate{0, 0, -1};  // rad/s
 }  // namespace dim
 
+// "kg", "N/m", "N*m*s" (rad omitted), "" for a pure number: the SI unit of a dimension.
+std::string si_unit(Dimension d);
+
 // The values a quantity may physically take. NaN lies in no domain but `any`.
+//
+// Inside the domain, a plausible range: the values a freight car's parameter, a track or a
+// run can have. A value outside it is possible physics but not this tool's (a typo, a
+// wrong unit, a missing "e-3"), so readers refuse it; the model itself accepts any value
+// of the domain (its tests use extremes, such as no friction).
 struct Domain {
   enum class Kind { any, positive, non_negative, range };
   Kind kind = Kind::any;
   double lower = 0.0, upper = 0.0;  // range only: [lower, upper], SI
+  double plausible_lower = -std::numeric_limits<double>::infinity();  // SI, closed
+  double plausible_upper = std::numeric_limits<double>::infinity();
 
   static const Domain any, positive, non_negative;
   static constexpr Domain range(double lower, double upper) { return {Kind::range, lower, upper}; }
+  // This domain with the plausible range [lo, hi] (SI).
+  constexpr Domain plausible(double lo, double hi) const {
+    Domain d = *this;
+    d.plausible_lower = lo;
+    d.plausible_upper = hi;
+    return d;
+  }
 
-  bool contains(double x) const;
+  bool contains(double x) const;  // in the physical domain
+  // In the domain and in the plausible range: what a reader accepts.
+  bool is_plausible(double x) const {
+    return contains(x) && x >= plausible_lower && x <= plausible_upper;
+  }
+  // What a plausible value must be, with the unit: "from 500 to 5000 kg", "at most 1e+10 N/m".
+  std::string describe_plausible(Dimension d) const;
+  // What a value the reader refuses says: the domain's requirement when it lies outside the
+  // domain, else "must be from 500 to 5000 kg".
+  std::string requirement(double x, Dimension d) const;
   // "positive", "non-negative", "from 0 to 1", "any value".
   std::string describe() const;
   // What a value outside says: "must be positive", "must not be negative",
@@ -52,12 +80,13 @@ struct Domain {
   std::string requirement() const;
 
   bool operator==(const Domain& o) const {
-    return kind == o.kind && (kind != Kind::range || (lower == o.lower && upper == o.upper));
+    return kind == o.kind && (kind != Kind::range || (lower == o.lower && upper == o.upper)) &&
+           plausible_lower == o.plausible_lower && plausible_upper == o.plausible_upper;
   }
   bool operator!=(const Domain& o) const { return !(*this == o); }
 };
-inline constexpr Domain Domain::any{Domain::Kind::any, 0.0, 0.0};
-inline constexpr Domain Domain::positive{Domain::Kind::positive, 0.0, 0.0};
-inline constexpr Domain Domain::non_negative{Domain::Kind::non_negative, 0.0, 0.0};
+inline constexpr Domain Domain::any{Domain::Kind::any};
+inline constexpr Domain Domain::positive{Domain::Kind::positive};
+inline constexpr Domain Domain::non_negative{Domain::Kind::non_negative};
 
 }  // namespace truckopt

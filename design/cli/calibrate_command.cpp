@@ -51,9 +51,12 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
 
   const YAML::Node list = root.raw("parameters");
   if (!list.IsSequence() || list.size() == 0) root.fail("parameters", list, "expected a list of parameters");
+  std::vector<std::string> names, paths;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section v(list[i], "parameters[" + std::to_string(i) + "]", path);
     DesignVariable dv = read_design_variable(v, s.car, "linear");
+    refuse_duplicate(v, "path", dv.path, paths, "parameter path");
+    refuse_duplicate(v, "name", dv.name, names, "parameter");
     if (!v.has("scale")) dv.log_scale = dv.lower > 0;  // positive: in log space, so probes cannot cross zero
     std::string why;
     if (!dv.IsValid(&why)) v.fail("lower", v.raw("lower"), why);
@@ -69,6 +72,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   const YAML::Node scenarios = root.raw("scenarios");
   if (!scenarios.IsSequence() || scenarios.size() == 0)
     root.fail("scenarios", scenarios, "expected a list of scenarios, each with a trace");
+  std::vector<std::string> scenario_names;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     Section sc(scenarios[i], "scenarios[" + std::to_string(i) + "]", path);
     std::vector<std::string> sets;
@@ -76,8 +80,16 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
     if (i == 0) s.first_sets = sets;
     CalibrationTarget t;
     t.scenario = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
+    refuse_duplicate(sc, "name", t.scenario.name, scenario_names, "scenario");
     const std::string file = sc.text("trace");
     const ReferenceTrace trace = read_trace((here / file).lexically_normal().string());
+    // The model answers only within its run: a later reference time would be compared with
+    // the last sample held, silently.
+    if (!trace.by_distance && trace.abscissa.back() > c.simulation.duration * (1 + 1e-9))
+      sc.fail("trace", sc.raw("trace"),
+              fmt::format("{}: times up to {:.6g} s, beyond the run's duration of {:.6g} s (run.duration); "
+                          "expected times from 0 to {:.6g} s",
+                          trace.source, trace.abscissa.back(), c.simulation.duration, c.simulation.duration));
     t.by_distance = trace.by_distance;
     t.abscissa = trace.abscissa;
     t.values = trace.values;

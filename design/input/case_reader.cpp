@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "input/case_schema.hpp"
 #include "input/catalog.hpp"
 #include "input/profile_table.hpp"
@@ -32,10 +34,18 @@ void read_keys(Section& s, const std::string& group, CurveEntryCase& c) {
   }
 }
 
+// A section of the case, its keys checked before any is read: the first unknown key is
+// the error (case_section_keys: every documented key of that section).
+Section case_section(Section& parent, const std::string& key) {
+  Section s = parent.child(key);
+  s.expect(case_section_keys(parent.full(key)));
+  return s;
+}
+
 VehicleParams read_vehicle(Section v) {
   VehicleParams p;
   for (const char* name : kVehicleSections) {
-    Section s = v.child(name);
+    Section s = case_section(v, name);
     SecondaryVariant secondary = SecondaryVariant::any;
     if (std::string(name) == "secondary") {
       const std::string type = s.text("type");
@@ -118,12 +128,17 @@ std::optional<double> read_superelevation(Section& tr) {
       if (const std::optional<double> height = parses_as(dim::length)) {
         if (!(std::fabs(*height) < kCantBase))
           tr.fail("superelevation", v, "a cant height must be below the 60 in bearing-point base");
-        return std::asin(*height / kCantBase);
+        const double angle = std::asin(*height / kCantBase);
+        if (!kSuperelevationDomain.is_plausible(angle))
+          tr.fail("superelevation", v,
+                  fmt::format("a cant height of {:.4g} m is a superelevation of {:.4g} rad, which must be {} rad", *height,
+                              angle, kSuperelevationDomain.describe_plausible(dim::none)));
+        return angle;
       }
       tr.fail("superelevation", v, "expected an angle (rad, deg) or a cant height (a length, e.g. '3 in')");
     }
   }
-  return tr.quantity("superelevation", dim::none, Bound::any);
+  return tr.quantity("superelevation", dim::none, kSuperelevationDomain);
 }
 
 // track: the three lengths, then the curve as degree_of_curve or radius, and the
@@ -135,13 +150,14 @@ double read_track(Section& tr, CurveEntryCase& c, std::optional<double>& superel
     tr.fail("radius", tr.raw("radius"), "give either degree_of_curve or radius, not both");
   double curvature = 0.0;
   if (by_degree) {
-    c.curve.degree_of_curve = tr.quantity("degree_of_curve", dim::none, Bound::non_negative);
-    if (!(c.curve.degree_of_curve < M_PI))
-      tr.fail("degree_of_curve", tr.raw("degree_of_curve"), "must be below 180 degrees");
+    c.curve.degree_of_curve = tr.quantity("degree_of_curve", dim::none, kDegreeOfCurveDomain);
     curvature = curvature_from_degree_of_curve(c.curve.degree_of_curve);
   } else if (by_radius) {
-    curvature = 1.0 / tr.quantity("radius", dim::length, Bound::positive);
+    curvature = 1.0 / tr.quantity("radius", dim::length, kRadiusDomain);
     c.curve.degree_of_curve = degree_of_curve_from_curvature(curvature);
+  } else if (c.track.spiral_length > 0.0 || c.track.curve_length > 0.0) {
+    // Not tangent track by default: a spiral or curve without its curvature is a key left out.
+    tr.missing("degree_of_curve", " (a track with a spiral or a curve needs degree_of_curve or radius)");
   }
   c.curve.radius = curvature > 0 ? 1.0 / curvature : INFINITY;
   superelevation = read_superelevation(tr);
@@ -153,7 +169,7 @@ double read_track(Section& tr, CurveEntryCase& c, std::optional<double>& superel
 // speed, superelevation and cant deficiency given, the third follows.
 void read_speed(Section& run, double curvature, const std::optional<double>& superelevation,
                 CurveEntryCase& c) {
-  const std::optional<double> cant = run.optional_quantity("cant_deficiency", dim::none, Bound::any);
+  const std::optional<double> cant = run.optional_quantity("cant_deficiency", dim::none, kCantDeficiencyDomain);
   const YAML::Node speed_node = run.raw("speed");
   const bool balance = speed_node.IsScalar() && speed_node.Scalar() == "balance";
   if (balance) {
@@ -163,15 +179,28 @@ void read_speed(Section& run, double curvature, const std::optional<double>& sup
     const double phi = *superelevation + cant.value_or(0.0);
     if (!(phi > 0.0)) run.fail("speed", speed_node, "no balancing speed for this superelevation");
     c.run.speed = balancing_speed(curvature, phi);
+    if (!kSpeedDomain.is_plausible(c.run.speed))
+      run.fail("speed", speed_node,
+               fmt::format("the balancing speed of this curve is {:.4g} m/s, which must be {}", c.run.speed,
+                           kSpeedDomain.describe_plausible(dim::speed)));
     c.curve.superelevation = *superelevation;
   } else {
-    c.run.speed = run.quantity("speed", dim::speed, Bound::positive);
+    c.run.speed = run.quantity("speed", dim::speed, kSpeedDomain);
     if (superelevation && cant)
       run.fail("cant_deficiency", run.raw("cant_deficiency"),
                "over-determined: with a given speed and track.superelevation the cant "
                "deficiency follows; remove one");
     c.curve.superelevation = superelevation ? *superelevation
                                             : cant_deficiency(c.run.speed, curvature, cant.value_or(0.0));
+    // The superelevation that follows must be one a track has: name the keys given, not
+    // the superelevation nobody wrote.
+    if (!superelevation && !kSuperelevationDomain.is_plausible(c.curve.superelevation))
+      run.fail("speed", speed_node,
+               fmt::format("at {:.4g} m/s with run.cant_deficiency {:.4g} rad on a curve of radius {:.4g} m the "
+                           "superelevation would be {:.4g} rad, which must be {} rad (lower the speed or raise "
+                           "the cant deficiency)",
+                           c.run.speed, cant.value_or(0.0), 1.0 / curvature, c.curve.superelevation,
+                           kSuperelevationDomain.describe_plausible(dim::none)));
   }
   c.curve.cant_deficiency = cant_deficiency(c.run.speed, curvature, c.curve.superelevation);
   c.curve.balancing_speed = balancing_speed(curvature, c.curve.superelevation);
@@ -185,15 +214,16 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
   const auto slash = source.find_last_of('/');
   if (slash != std::string::npos) base_dir = source.substr(0, slash);
   Section root(root_node, "", source);
+  root.expect(case_section_keys(""));
   c.name = root.text_or("name", "curve entry");
-  c.vehicle = read_vehicle(root.child("vehicle"));
-  read_contact(root.child("contact"), base_dir, c);
+  c.vehicle = read_vehicle(case_section(root, "vehicle"));
+  read_contact(case_section(root, "contact"), base_dir, c);
 
-  Section tr = root.child("track");
+  Section tr = case_section(root, "track");
   std::optional<double> superelevation;
   const double curvature = read_track(tr, c, superelevation);
 
-  Section run = root.child("run");
+  Section run = case_section(root, "run");
   read_speed(run, curvature, superelevation, c);
   c.track.curvature = curvature;
   c.track.superelevation = c.curve.superelevation;
@@ -209,7 +239,7 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
   run.finish();
 
   if (root.has("initial")) {
-    Section ini = root.child("initial");
+    Section ini = case_section(root, "initial");
     const YAML::Node st = ini.raw("state");
     if (!st.IsSequence() || st.size() != static_cast<std::size_t>(kStateCount))
       ini.fail("state", st, "expected a list of 46 numbers in SI (the Appendix C order)");

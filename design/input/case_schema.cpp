@@ -1,6 +1,9 @@
 #include "input/case_schema.hpp"
 
+#include <algorithm>
+
 #include "input/config_error.hpp"
+#include "input/geometry_plausibility.hpp"
 
 namespace truckopt {
 namespace {
@@ -25,48 +28,66 @@ bool set_events(CurveEntryCase& c, const std::string& t) {
 }  // namespace
 
 const std::vector<CaseKey>& case_keys() {
+  // Plausible ranges (SI) of the contact geometry, the track and the run, each with why;
+  // the catalog, studies and tests lie well inside.
   static const std::vector<CaseKey> table = {
-      TRUCKOPT_OPTIONAL("contact", "flange_contact_angle", dim::none, positive, contact.flange_contact_angle),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "wheel_radius", dim::length, positive, contact.wheel_radius),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "taper", dim::none, positive, contact.taper),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_angle", dim::none, positive, contact.flange_angle),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_height", dim::length, positive, contact.flange_height),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "throat_radius", dim::length, positive, contact.throat_radius),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_clearance", dim::length, positive, contact.flange_clearance),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "track_gauge", dim::length, positive, contact.track_gauge),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "gauge_depth", dim::length, non_negative, contact.gauge_depth),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_head_width", dim::length, positive, contact.rail_head_width),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_crown_radius", dim::length, positive, contact.rail_crown_radius),
-      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_corner_radius", dim::length, positive, contact.rail_corner_radius),
-      TRUCKOPT_OPTIONAL("contact.placement", "track_gauge", dim::length, positive, contact.placement.track_gauge),
-      TRUCKOPT_OPTIONAL("contact.placement", "gauge_depth", dim::length, non_negative, contact.placement.gauge_depth),
-      TRUCKOPT_OPTIONAL("contact.placement", "rail_cant", dim::none, any, contact.placement.rail_cant),
-      TRUCKOPT_OPTIONAL("contact.placement", "back_to_back", dim::length, positive, contact.placement.back_to_back),
-      TRUCKOPT_OPTIONAL("contact.placement", "tape_circle_distance", dim::length, positive, contact.placement.tape_circle_distance),
-      TRUCKOPT_OPTIONAL("contact.placement", "nominal_rolling_radius", dim::length, positive, contact.placement.nominal_rolling_radius),
-      TRUCKOPT_REQUIRED("contact.grid", "table_step", dim::length, positive, contact.table_step),
-      TRUCKOPT_REQUIRED("contact.grid", "table_half_range", dim::length, positive, contact.table_half_range),
+      // Above 3 deg (the tread's 1:20) and below the flange flank (60-75 deg, AAR and S1002).
+      TRUCKOPT_OPTIONAL("contact", "flange_contact_angle", dim::none, positive.plausible(0.05, 1.4), contact.flange_contact_angle),
+      // Wheels of 12 in (0.3 m, small industrial) to 60 in; freight runs 28-38 in.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "wheel_radius", dim::length, positive.plausible(kMinimumRollingRadius, kMaximumRollingRadius), contact.wheel_radius),
+      // Tread tapers run 1:40 (0.025) to 1:10; 1:3 is no tread.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "taper", dim::none, positive.plausible(0.001, 0.3), contact.taper),
+      // Flange flanks of 30 to 86 deg (AAR 75 deg, S1002 70 deg); the reader also refuses 86.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_angle", dim::none, positive.plausible(0.5, 1.5), contact.flange_angle),
+      // A flange is 25.4 mm (AAR, 1 in) to 28 mm (S1002) high new, up to 36 mm worn (EN 15313).
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_height", dim::length, positive.plausible(kMinimumFlangeHeight, 0.05), contact.flange_height),
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "throat_radius", dim::length, positive.plausible(0.002, 0.05), contact.throat_radius),
+      // Flangeway clearance each side: 9.5 mm new (catalog), some 20 mm worn.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "flange_clearance", dim::length, positive.plausible(0.001, 0.04), contact.flange_clearance),
+      // 600 mm narrow gauge to 1676 mm broad gauge, measured 0-30 mm below the top of rail.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "track_gauge", dim::length, positive.plausible(0.6, 1.8), contact.track_gauge),
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "gauge_depth", dim::length, non_negative.plausible(0, 0.03), contact.gauge_depth),
+      // Rail heads 50-80 mm wide (136RE 74.6 mm), crowns of 200-400 mm, corners of ~13 mm.
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_head_width", dim::length, positive.plausible(0.03, 0.12), contact.rail_head_width),
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_crown_radius", dim::length, positive.plausible(0.05, 2), contact.rail_crown_radius),
+      TRUCKOPT_REQUIRED("contact.new_freight_wheel", "rail_corner_radius", dim::length, positive.plausible(0.002, 0.05), contact.rail_corner_radius),
+      TRUCKOPT_OPTIONAL("contact.placement", "track_gauge", dim::length, positive.plausible(0.6, 1.8), contact.placement.track_gauge),
+      TRUCKOPT_OPTIONAL("contact.placement", "gauge_depth", dim::length, non_negative.plausible(0, 0.03), contact.placement.gauge_depth),
+      // Rails are canted 0 to 1:20 (0.05 rad); 0.1 rad either way is past any tie plate.
+      TRUCKOPT_OPTIONAL("contact.placement", "rail_cant", dim::none, any.plausible(-0.1, 0.1), contact.placement.rail_cant),
+      // Flange backs 1360 mm (UIC) and 53 in (1346 mm) apart on standard gauge.
+      TRUCKOPT_OPTIONAL("contact.placement", "back_to_back", dim::length, positive.plausible(0.5, 1.7), contact.placement.back_to_back),
+      // The tape circle lies 70 mm (S1002) or 2 3/4 in (AAR) from the flange back.
+      TRUCKOPT_OPTIONAL("contact.placement", "tape_circle_distance", dim::length, positive.plausible(0.03, 0.12), contact.placement.tape_circle_distance),
+      TRUCKOPT_OPTIONAL("contact.placement", "nominal_rolling_radius", dim::length, positive.plausible(kMinimumRollingRadius, kMaximumRollingRadius), contact.placement.nominal_rolling_radius),
+      // The table's step (0.05 mm in the catalog) and its half range: a wheelset moves at
+      // most its flange clearance plus the rails' spread, some 25 mm, either way.
+      TRUCKOPT_REQUIRED("contact.grid", "table_step", dim::length, positive.plausible(1e-6, 0.002), contact.table_step),
+      TRUCKOPT_REQUIRED("contact.grid", "table_half_range", dim::length, positive.plausible(0.002, kMaximumTableExcursion), contact.table_half_range),
 
-      TRUCKOPT_REQUIRED("track", "tangent_length", dim::length, non_negative, track.tangent_length),
-      TRUCKOPT_REQUIRED("track", "spiral_length", dim::length, non_negative, track.spiral_length),
-      TRUCKOPT_REQUIRED("track", "curve_length", dim::length, non_negative, track.curve_length),
+      // A curve entry is tens to hundreds of metres of track; 10 km is a long run.
+      TRUCKOPT_REQUIRED("track", "tangent_length", dim::length, non_negative.plausible(0, 1e4), track.tangent_length),
+      TRUCKOPT_REQUIRED("track", "spiral_length", dim::length, non_negative.plausible(0, 1e4), track.spiral_length),
+      TRUCKOPT_REQUIRED("track", "curve_length", dim::length, non_negative.plausible(0, 1e4), track.curve_length),
 
-      TRUCKOPT_REQUIRED("run", "duration", dim::time, positive, simulation.duration),
-      TRUCKOPT_OPTIONAL("run", "output_interval", dim::time, positive, simulation.output_interval),
+      // Seconds to minutes of running (the work limits of input_limits.hpp bound the rest);
+      // steps and tolerances have upper bounds only: a small one is costly, not wrong.
+      TRUCKOPT_REQUIRED("run", "duration", dim::time, positive.plausible(0, 1e5), simulation.duration),
+      TRUCKOPT_OPTIONAL("run", "output_interval", dim::time, positive.plausible(0, 10), simulation.output_interval),
       CaseKey{"run", "integrator", KeyKind::choice, false, dim::none, Domain::any, 0, 0,
               "expected bdf, adaptive, rk4 or rk4-thesis", nullptr, nullptr,
               [](const CurveEntryCase& c) { return std::string(to_string(c.simulation.integrator)); },
               [](CurveEntryCase& c, const std::string& t) { return parse_integrator(t, c.simulation.integrator); }},
-      TRUCKOPT_OPTIONAL("run", "rk4_step", dim::time, positive, simulation.rk4_step),
-      TRUCKOPT_OPTIONAL("run", "thesis_off_flange_step", dim::time, positive, simulation.thesis_off_flange_step),
-      TRUCKOPT_OPTIONAL("run", "thesis_on_flange_step", dim::time, positive, simulation.thesis_on_flange_step),
-      TRUCKOPT_OPTIONAL("run", "relative_tolerance", dim::none, positive, simulation.adaptive.relative_tolerance),
-      TRUCKOPT_OPTIONAL("run", "absolute_tolerance", dim::none, positive, simulation.adaptive.absolute_tolerance),
-      TRUCKOPT_OPTIONAL("run", "max_step", dim::time, positive, simulation.adaptive.max_step),
-      TRUCKOPT_OPTIONAL("run", "bdf_relative_tolerance", dim::none, positive, simulation.stiff.relative_tolerance),
-      TRUCKOPT_OPTIONAL("run", "bdf_displacement_tolerance", dim::none, positive, simulation.stiff.displacement_tolerance),
-      TRUCKOPT_OPTIONAL("run", "bdf_rate_tolerance", dim::none, positive, simulation.stiff.rate_tolerance),
-      TRUCKOPT_OPTIONAL("run", "bdf_max_step", dim::time, positive, simulation.stiff.max_step),
+      TRUCKOPT_OPTIONAL("run", "rk4_step", dim::time, positive.plausible(0, 0.1), simulation.rk4_step),
+      TRUCKOPT_OPTIONAL("run", "thesis_off_flange_step", dim::time, positive.plausible(0, 0.1), simulation.thesis_off_flange_step),
+      TRUCKOPT_OPTIONAL("run", "thesis_on_flange_step", dim::time, positive.plausible(0, 0.1), simulation.thesis_on_flange_step),
+      TRUCKOPT_OPTIONAL("run", "relative_tolerance", dim::none, positive.plausible(0, 0.1), simulation.adaptive.relative_tolerance),
+      TRUCKOPT_OPTIONAL("run", "absolute_tolerance", dim::none, positive.plausible(0, 0.1), simulation.adaptive.absolute_tolerance),
+      TRUCKOPT_OPTIONAL("run", "max_step", dim::time, positive.plausible(0, 10), simulation.adaptive.max_step),
+      TRUCKOPT_OPTIONAL("run", "bdf_relative_tolerance", dim::none, positive.plausible(0, 0.1), simulation.stiff.relative_tolerance),
+      TRUCKOPT_OPTIONAL("run", "bdf_displacement_tolerance", dim::none, positive.plausible(0, 0.1), simulation.stiff.displacement_tolerance),
+      TRUCKOPT_OPTIONAL("run", "bdf_rate_tolerance", dim::none, positive.plausible(0, 0.1), simulation.stiff.rate_tolerance),
+      TRUCKOPT_OPTIONAL("run", "bdf_max_step", dim::time, positive.plausible(0, 10), simulation.stiff.max_step),
       CaseKey{"run", "bdf_max_order", KeyKind::whole_number, false, dim::none, Domain::any, 1, 5, "",
               [](const CurveEntryCase& c) -> double { return c.simulation.stiff.max_order; },
               [](CurveEntryCase& c, double v) { c.simulation.stiff.max_order = static_cast<int>(v); }, nullptr,
@@ -91,7 +112,7 @@ const VehicleParameter& vehicle_parameter(const std::string& path) {
 const std::vector<std::string>& documented_case_paths() {
   static const std::vector<std::string> paths = [] {
     std::vector<std::string> p = {"name", "track.degree_of_curve", "track.radius", "track.superelevation",
-                                  "run.speed", "run.cant_deficiency", "contact.type", "contact.file",
+                                  "run.speed", "run.cant_deficiency", "vehicle.secondary.type", "contact.type", "contact.file",
                                   "contact.profiles_dir", "contact.wheel", "contact.rail",
                                   "contact.rail_gauge_side", "contact.placement", "contact.wheel_flange_back",
                                   "initial.state"};
@@ -103,6 +124,17 @@ const std::vector<std::string>& documented_case_paths() {
     return p;
   }();
   return paths;
+}
+
+std::vector<std::string> case_section_keys(const std::string& section) {
+  const std::string prefix = section.empty() ? "" : section + ".";
+  std::vector<std::string> keys;
+  for (const std::string& p : documented_case_paths()) {
+    if (p.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string next = p.substr(prefix.size(), p.find('.', prefix.size()) - prefix.size());
+    if (std::find(keys.begin(), keys.end(), next) == keys.end()) keys.push_back(next);
+  }
+  return keys;
 }
 
 std::vector<std::string> keys_displaced_by(const std::string& path, const YAML::Node& root) {

@@ -52,6 +52,24 @@ struct CaseKey {
 // Every key of the table, group by group, in the order a case file lists them.
 const std::vector<CaseKey>& case_keys();
 
+// Plausible ranges of the keys outside the table (read by case_reader.cpp, where they
+// interact), in SI:
+// A speed up to the world rail speed record (574.8 km/h, 159.7 m/s); freight runs below 40 m/s.
+inline constexpr Domain kSpeedDomain = Domain::positive.plausible(0, 160);  // m/s
+// Cant deficiency: the FRA allows up to 6 in of unbalance (0.1 rad on a 60 in base,
+// 49 CFR 213.57), tilting trains some 0.2 rad; 0.3 rad (17 deg) either way is past both.
+inline constexpr Domain kCantDeficiencyDomain = Domain::any.plausible(-0.3, 0.3);  // rad
+// Superelevation: at most 7 in on US track (0.117 rad, 49 CFR 213.57); the model refuses
+// 0.2 rad (model/track.cpp).
+inline constexpr Domain kSuperelevationDomain = Domain::any.plausible(-0.15, 0.15);  // rad
+// Curves of 30 m radius (57 degrees of curve, yard track) to 1e6 m (tangent for all purposes).
+inline constexpr Domain kRadiusDomain = Domain::positive.plausible(30, 1e6);              // m
+inline constexpr Domain kDegreeOfCurveDomain = Domain::non_negative.plausible(0, 1.0);    // rad
+
+// The keys a section of a case may have ("" the top level, "vehicle", "vehicle.secondary",
+// "track", ...): the next part of every documented path under it.
+std::vector<std::string> case_section_keys(const std::string& section);
+
 // The vehicle parameter at a case-file path such as "vehicle.interaxle.shear_stiffness"
 // (for design variables and calibration parameters); throws ConfigError naming the path
 // when there is none.

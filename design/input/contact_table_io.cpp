@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "input/config_error.hpp"
+#include "input/geometry_plausibility.hpp"
 
 namespace truckopt {
 
@@ -66,6 +67,7 @@ ContactTableData read_contact_table_csv(const std::string& path) {
         throw ConfigError(path + ":" + std::to_string(line_no) + ": column " +
                           std::to_string(k + 1) + " is not a number: '" + cell + "'");
     }
+    check_contact_table_row(v[0], v[1], v[2], v[3], v[4], path, line_no);  // a column in mm or degrees
     d.y.push_back(v[0]);
     d.r_left.push_back(v[1]);
     d.r_right.push_back(v[2]);

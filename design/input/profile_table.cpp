@@ -3,6 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "input/geometry_plausibility.hpp"
 #include "input/profile_io.hpp"
 
 namespace truckopt {
@@ -25,6 +26,7 @@ ProfilePoints read_points(const std::string& path) {
   SimpackReadOptions opt;
   opt.drop_receding_points = true;  // rails go round the head; keep what a wheel can touch
   const ProfileFile f = ends_with(path, ".csv") ? read_csv_profile(path) : read_simpack_profile(path, opt);
+  check_profile_size(f.profile.y(), f.profile.z(), path);  // a file in the wrong length unit
   return {f.profile.y(), f.profile.z(), path};
 }
 
@@ -32,6 +34,7 @@ ProfilePoints read_points(const std::string& path) {
 
 ProfileTable build_profile_table(const ProfilePair& pair) {
   const Profile wheel = place_wheel(read_points(pair.wheel_file), pair.placement, pair.wheel_flange_back);
+  check_wheel_flange(wheel, pair.placement.nominal_rolling_radius, pair.wheel_file);
   const Profile rail = place_rail(read_points(pair.rail_file), pair.rail_gauge_side, pair.placement);
   const auto start = std::chrono::steady_clock::now();
   RigidContactTable t = solve_rigid_contact(wheel, rail, pair.options);

@@ -89,11 +89,15 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
   p.finish();
 }
 
-// A design bound (`lower` or `upper`) in the parameter's dimension and physical domain.
+// A design bound (`lower` or `upper`) in the parameter's dimension, physical domain and
+// plausible range: an optimiser must not search where no case may be read.
 double read_bound(Section& v, const std::string& key, const VehicleParameter& p) {
   const double x = v.quantity(key, p.dimension, Bound::any);
   if (!p.domain.contains(x))
     v.fail(key, v.raw(key), "outside the physical domain of " + p.path() + " (" + p.domain.describe() + ")");
+  if (!p.domain.is_plausible(x))
+    v.fail(key, v.raw(key),
+           "outside the plausible range of " + p.path() + " (" + p.domain.describe_plausible(p.dimension) + ")");
   return x;
 }
 
@@ -140,7 +144,25 @@ CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std
     doc = load_case_document(source);
   }
   for (const std::string& o : sets) apply_override(doc, o, path);
-  return read_case(doc, source, cache);
+  try {
+    return read_case(doc, source, cache);
+  } catch (const ConfigError& e) {
+    // An error about a key this scenario set is the study's: point at the set entry.
+    if (sc.has("set"))
+      for (const auto& kv : sc.raw("set"))
+        if (kv.first.Scalar() == e.key())
+          throw ConfigError(where(path, kv.second) + ": key '" + sc.full("set." + e.key()) + "': " + e.reason(),
+                            sc.full("set." + e.key()), e.reason());
+    throw;
+  }
+}
+
+void refuse_duplicate(Section& s, const std::string& key, const std::string& name, std::vector<std::string>& seen,
+                      const std::string& what) {
+  if (std::find(seen.begin(), seen.end(), name) != seen.end())
+    s.fail(key, s.has(key) ? s.raw(key) : YAML::Node(YAML::NodeType::Undefined),
+           what + " '" + name + "' is given twice (each needs its own name)");
+  seen.push_back(name);
 }
 
 Scenario make_scenario(const std::string& name, const CurveEntryCase& c) {
@@ -157,6 +179,12 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);
   Section root(root_node, "", path);
+  // Every key of the format, so that the first unknown one is the error.
+  std::vector<std::string> keys = {"name", "base", "design", "scenarios", "l_over_v", "threads"};
+  for (const char* k : kind == StudyKind::optimize ? std::vector<const char*>{"objective", "critical_speed", "solver"}
+                                                   : std::vector<const char*>{"objectives", "aggregate", "marked", "pareto"})
+    keys.push_back(k);
+  root.expect(keys);
   Study s;
   s.name = root.text_or("name", "study");
   const std::string base = root.text("base");
@@ -169,9 +197,13 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   const YAML::Node design = root.raw("design");
   if (!design.IsSequence() || design.size() == 0)
     root.fail("design", design, "expected a list of design variables");
+  std::vector<std::string> names, paths;
   for (std::size_t i = 0; i < design.size(); ++i) {
     Section v(design[i], "design[" + std::to_string(i) + "]", path);
+    v.expect({"name", "path", "lower", "upper", "scale"});
     vars.push_back(read_design_variable(v, base_case.vehicle, "linear"));
+    refuse_duplicate(v, "path", vars.back().path, paths, "design variable path");
+    refuse_duplicate(v, "name", vars.back().name, names, "design variable");
     v.finish();
   }
 
@@ -179,12 +211,17 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   std::vector<std::string> canonical;  // each scenario as its evaluations run it
   const YAML::Node list = root.raw("scenarios");
   if (!list.IsSequence() || list.size() == 0) root.fail("scenarios", list, "expected a list of scenarios");
+  std::vector<std::string> scenario_names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section sc(list[i], "scenarios[" + std::to_string(i) + "]", path);
+    sc.expect({"name", "base", "set", "weight"});
     std::vector<std::string> sets;
     const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
-    x.weight = sc.quantity_or("weight", dim::none, Bound::non_negative, 1.0);
+    refuse_duplicate(sc, "name", x.name, scenario_names, "scenario");
+    // Positive: a scenario of weight 0 is run and ignored, one of negative weight rewards
+    // the very wear it measures. 1e6 is past any ratio of traffic between two curves.
+    x.weight = sc.quantity_or("weight", dim::none, Bound::positive.plausible(0, 1e6), 1.0);
     sc.finish();
     canonical.push_back(canonical_scenario(x, c));
     scenarios.push_back(x);

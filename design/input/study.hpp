@@ -51,6 +51,10 @@ CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std
                                   const std::string& path, std::vector<std::string>& sets,
                                   ContactTableCache* cache = nullptr);
 Scenario make_scenario(const std::string& name, const CurveEntryCase& c);
+// Refuses `name` at `s`'s `key` when `seen` has it ("scenario 'wet' is given twice"), else
+// adds it: two scenarios or design variables of one name would share their results.
+void refuse_duplicate(Section& s, const std::string& key, const std::string& name,
+                      std::vector<std::string>& seen, const std::string& what);
 // `base` with `overrides` and `values` set on `space`'s variables, as case YAML.
 std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
                       const std::vector<double>& values, const std::string& comment);

@@ -121,6 +121,9 @@ ReferenceTrace parse_trace(const std::string& text, const std::string& source) {
       continue;
     }
     const double x = number(cells[0], source, line_no, 1, t.by_distance ? "distance" : "time") * factor[0];
+    // A run starts at time 0: an earlier sample has no model output to be compared with.
+    if (!t.by_distance && x < 0.0)
+      fail(source, line_no, 1, fmt::format("time {} is before the start of the run (expected 0 or more)", cells[0]));
     if (!t.abscissa.empty() && !(x > t.abscissa.back()))
       fail(source, line_no, 1, fmt::format("{} must increase strictly ({} after {})", t.by_distance ? "distance" : "time",
                                            cells[0], t.abscissa.back() / factor[0]));

@@ -105,7 +105,27 @@ class Section {
                          const std::string& what) const {
     std::string got;
     if (at && at.IsScalar()) got = ", got '" + at.Scalar() + "'";
-    throw ConfigError(where(source_, at ? at : node_) + ": key '" + full(key) + "': " + what + got);
+    throw ConfigError(where(source_, at ? at : node_) + ": key '" + full(key) + "': " + what + got, full(key),
+                      what + got);
+  }
+
+  // The keys this mapping may have, known before any is read: the first key written (in
+  // document order) that is not among them is refused now, with the nearest as a
+  // suggestion, and nothing after it is read. finish() still refuses a known key that the
+  // reader did not use (one of another contact type, say).
+  void expect(const std::vector<std::string>& known) const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(known.begin(), known.end(), k) == known.end())
+        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known),
+                          full(k), "unknown key");
+    }
+    asked_.insert(known.begin(), known.end());
+  }
+
+  // A required key absent; `why` adds what it is needed for (" (a curve needs ...)").
+  [[noreturn]] void missing(const std::string& key, const std::string& why) const {
+    throw ConfigError(where(source_, node_) + ": key '" + full(key) + "': missing" + why, full(key), "missing" + why);
   }
 
   // Every key must have been read.
@@ -142,7 +162,7 @@ class Section {
           throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key (did you mean '" +
                             key + "'?)");
       }
-      throw ConfigError(where(source_, node_) + ": key '" + full(key) + "': missing");
+      missing(key, "");
     }
     return v;
   }
@@ -159,7 +179,11 @@ class Section {
       throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + what + " (expected " +
                         describe(d) + ")" + got);
     }
-    if (!bound.contains(x)) fail(key, v, bound.requirement());
+    if (!bound.is_plausible(x)) {
+      // A plain number's range has no unit; name rad when the value was an angle ("89 deg").
+      const bool angle = d == dim::none && v.Scalar().find_first_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos;
+      fail(key, v, bound.requirement(x, d) + (angle && bound.contains(x) ? " rad" : ""));
+    }
     return x;
   }
 
