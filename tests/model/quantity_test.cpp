@@ -38,5 +38,30 @@ TEST(Domain, DescribesItselfAsTheReadersSay) {
   EXPECT_EQ(Domain::positive, Domain::positive);
 }
 
+TEST(Domain, APlausibleRangeNarrowsWhatReadersAcceptButNotTheDomain) {
+  const Domain mass = Domain::positive.plausible(500, 5000);
+  EXPECT_TRUE(mass.contains(1e9));
+  EXPECT_FALSE(mass.is_plausible(1e9));
+  EXPECT_FALSE(mass.is_plausible(499.0));
+  EXPECT_TRUE(mass.is_plausible(5000.0));
+  EXPECT_FALSE(mass.is_plausible(std::nan("")));
+  EXPECT_EQ(mass.requirement(1e9, dim::mass), "must be from 500 to 5000 kg");
+  EXPECT_EQ(mass.requirement(-1.0, dim::mass), "must be positive");  // outside the domain itself
+  EXPECT_EQ(Domain::any.plausible(-0.3, 0.3).describe_plausible(dim::none), "from -0.3 to 0.3");
+  EXPECT_NE(mass, Domain::positive);
+}
+
+TEST(SiUnit, NamesEveryDimensionOfTheModelInNewtons) {
+  EXPECT_EQ(si_unit(dim::stiffness), "N/m");
+  EXPECT_EQ(si_unit(dim::damping), "N*s/m");
+  EXPECT_EQ(si_unit(dim::rotational_damping), "N*m*s");
+  EXPECT_EQ(si_unit(dim::moment), "N*m");
+  EXPECT_EQ(si_unit(dim::moment_length), "N*m^2");
+  EXPECT_EQ(si_unit(dim::inertia), "kg*m^2");
+  EXPECT_EQ(si_unit(dim::speed), "m/s");
+  EXPECT_EQ(si_unit(dim::angular_rate), "1/s");
+  EXPECT_EQ(si_unit(dim::none), "");
+}
+
 }  // namespace
 }  // namespace truckopt

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <array>
 #include <cstddef>
 #include <cstring>
@@ -64,15 +66,30 @@ TEST(VehicleParameters, FindsAKnownPathWithItsDimensionAndDomain) {
   const VehicleParameter* k = find_vehicle_parameter("vehicle.interaxle.shear_stiffness");
   ASSERT_NE(k, nullptr);
   EXPECT_EQ(k->dimension, dim::stiffness);
-  EXPECT_EQ(k->domain, Domain::non_negative);
+  EXPECT_EQ(k->domain.kind, Domain::Kind::non_negative);
   VehicleParams p;
   k->set(p, 3e6);
   EXPECT_EQ(p.interaxle_shear_stiffness, 3e6);
   const VehicleParameter* m = find_vehicle_parameter("vehicle.carbody.mass");
   ASSERT_NE(m, nullptr);
-  EXPECT_EQ(m->domain, Domain::positive);
+  EXPECT_EQ(m->domain.kind, Domain::Kind::positive);
   EXPECT_FALSE(m->domain.contains(-1000.0));  // what a design bound is checked against
+  EXPECT_TRUE(m->domain.contains(1e9));       // possible physics: the model accepts it
+  EXPECT_FALSE(m->domain.is_plausible(1e9));  // no freight car's: the readers refuse it
   EXPECT_EQ(find_vehicle_parameter("vehicle.secondary.warp_band")->only, SecondaryVariant::coulomb);
+}
+
+// Every parameter has a finite plausible upper bound (a mis-scaled value is caught) and a
+// friction coefficient of 0 is not plausible (no adhesion: the car cannot be steered).
+TEST(VehicleParameters, EveryParameterHasABoundedPlausibleRange) {
+  for (const VehicleParameter& d : vehicle_parameters()) {
+    EXPECT_TRUE(std::isfinite(d.domain.plausible_upper)) << d.path();
+    EXPECT_TRUE(std::isfinite(d.domain.plausible_lower)) << d.path();
+  }
+  const VehicleParameter* mu = find_vehicle_parameter("vehicle.wheel_rail.friction_coefficient");
+  EXPECT_FALSE(mu->domain.is_plausible(0.0));
+  EXPECT_FALSE(mu->domain.is_plausible(1e308));
+  EXPECT_TRUE(mu->domain.is_plausible(0.5));
 }
 
 TEST(VehicleParameters, RefusesAnUnknownPath) {
