@@ -257,7 +257,19 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
 
   std::string why;
   if (!c.vehicle.IsValid(&why)) throw ConfigError(source + ": vehicle: " + why);
-  c.contact_table = contact_table_for(c.contact, cache);
+  try {
+    c.contact_table = contact_table_for(c.contact, cache);
+  } catch (const ConfigError& e) {
+    // The table's or profile's own file and line, after the case key that names it.
+    const std::string key = c.contact.type == "table" ? "file"
+                            : std::string(e.what()).rfind(c.contact.rail_file, 0) == 0 ||
+                                      std::string(e.what()).find("/" + c.contact.rail_file + ":") != std::string::npos
+                                ? "rail"
+                                : "wheel";
+    const YAML::Node at = root_node["contact"][key];
+    if (!at) throw;
+    throw ConfigError(where(source, at) + ": key 'contact." + key + "': " + e.what(), "contact." + key, e.what());
+  }
   return c;
 }
 

@@ -26,10 +26,18 @@ void check_profile_size(const std::vector<double>& y, const std::vector<double>&
   const auto [y_lo, y_hi] = std::minmax_element(y.begin(), y.end());
   const auto [z_lo, z_hi] = std::minmax_element(z.begin(), z.end());
   const double width = *y_hi - *y_lo, height = *z_hi - *z_lo;
-  if (!(width >= kMinimumProfileWidth && width <= kMaximumProfileWidth))
+  // Where a file says its length unit: SIMPACK's units.len.f, a CSV's column names.
+  const bool csv = source.size() >= 4 && source.compare(source.size() - 4, 4, ".csv") == 0;
+  if (!(width >= kMinimumProfileWidth && width <= kMaximumProfileWidth)) {
+    const std::string unit_key = width > kMaximumProfileWidth
+                                     ? (csv ? " (the header y_mm,z_mm declares millimetres)"
+                                            : " (units.len.f = 1000 declares millimetres)")
+                                     : (csv ? " (the header y_m,z_m declares metres)" : " (units.len.f = 1 declares metres)");
+    const std::string hint = unit_hint(width, kMinimumProfileWidth, kMaximumProfileWidth);
     throw ProfileFormatError(fmt::format("{}: the profile is {:.6g} m wide, expected from {} to {} m for a wheel or a rail{}",
                                   source, width, kMinimumProfileWidth, kMaximumProfileWidth,
-                                  unit_hint(width, kMinimumProfileWidth, kMaximumProfileWidth)));
+                                  hint + (hint.empty() ? "" : unit_key)));
+  }
   if (!(height <= kMaximumProfileHeight))
     throw ProfileFormatError(fmt::format("{}: the profile is {:.6g} m high, expected at most {} m for a wheel or a rail{}",
                                   source, height, kMaximumProfileHeight, unit_hint(height, 0.0, kMaximumProfileHeight)));

@@ -1,5 +1,7 @@
 #include "input/input_limits.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -39,6 +41,16 @@ std::string read_input_file(const std::string& path) {
     throw ConfigError(fmt::format("{}: more than the limit of {} MiB for an input file (a fixed limit)", path,
                                   kMaxInputFileBytes >> 20));
   return text;
+}
+
+void check_text(const std::string& text, const std::string& source) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string::npos) return;
+  const std::size_t line_start = text.rfind('\n', nul);  // nul is no newline: rfind from it is safe
+  const std::size_t column = line_start == std::string::npos ? nul : nul - line_start - 1;
+  const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n') + 1;
+  throw ConfigError(source + ":" + std::to_string(line) + ":" + std::to_string(column + 1) +
+                    ": a NUL byte (expected text: is this a binary or damaged file?)");
 }
 
 void check_run_size(const CurveEntryCase& c, const std::string& where) {

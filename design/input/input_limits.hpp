@@ -48,6 +48,9 @@ inline constexpr long long kMaxStabilitySpeeds = 10000;
 std::string read_input_file(const std::string& path);
 // The same checks without reading, for readers that stream the file themselves.
 void check_input_file(const std::string& path);
+// Refuses (ConfigError "SOURCE:LINE:COLUMN") a NUL byte in a text: every C string function
+// stops there, so "0.3\0 m" would read as 0.3 in SI, its unit silently dropped.
+void check_text(const std::string& text, const std::string& source);
 
 // Refuses (ConfigError at `where`, naming the key) a run whose fixed-step integration would
 // take more than kMaxIntegrationSteps steps, or whose output would hold more than

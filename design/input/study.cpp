@@ -161,7 +161,7 @@ void refuse_duplicate(Section& s, const std::string& key, const std::string& nam
                       const std::string& what) {
   if (std::find(seen.begin(), seen.end(), name) != seen.end())
     s.fail(key, s.has(key) ? s.raw(key) : YAML::Node(YAML::NodeType::Undefined),
-           what + " '" + name + "' is given twice (each needs its own name)");
+           what + " '" + name + "' is given twice (each must be unique: they name results)");
   seen.push_back(name);
 }
 

@@ -79,6 +79,7 @@ Dimension channel_dimension(const std::string& unit) {
 }
 
 ReferenceTrace parse_trace(const std::string& text, const std::string& source) {
+  check_text(text, source);
   ReferenceTrace t;
   t.source = source;
   std::vector<double> factor;

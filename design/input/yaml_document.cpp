@@ -12,29 +12,15 @@
 
 namespace truckopt {
 
-namespace {
-
-// "SOURCE:LINE:COLUMN" of a byte offset in `text`.
-std::string place(const std::string& source, const std::string& text, std::size_t offset) {
-  const std::size_t line_start = text.rfind('\n', offset == 0 ? 0 : offset - 1);
-  const std::size_t column = line_start == std::string::npos || offset == 0 ? offset : offset - line_start - 1;
-  return source + ":" + std::to_string(std::count(text.begin(), text.begin() + offset, '\n') + 1) + ":" +
-         std::to_string(column + 1);
-}
-
-}  // namespace
-
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
-  // A NUL ends the text every C string function sees: "0.3\0 m" would read as 0.3 in SI.
-  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
-    throw ConfigError(place(source, text, nul) + ": a NUL byte (expected text: is this a binary or damaged file?)");
+  check_text(text, source);
   try {
     // One document: a second (after '---') would be ignored silently.
     std::vector<YAML::Node> documents = YAML::LoadAll(text);
     if (documents.size() > 1) {
       const YAML::Mark m = documents[1].Mark();
       throw ConfigError(source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) +
-                        ": a second YAML document (after '---'); expected one document a file");
+                        ": a second YAML document (after '---'); expected one document per file");
     }
     return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {

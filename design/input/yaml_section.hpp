@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <optional>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -176,12 +177,14 @@ class Section {
       // The parser's message already quotes the text.
       const std::string what = e.what();
       const std::string got = what.find(v.Scalar()) == std::string::npos ? ", got '" + v.Scalar() + "'" : "";
-      throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + what + " (expected " +
-                        describe(d) + ")" + got);
+      const std::string reason = what + " (expected " + describe(d) + ")" + got;
+      throw ConfigError(where(source_, v) + ": key '" + full(key) + "': " + reason, full(key), reason);
     }
     if (!bound.is_plausible(x)) {
       // A plain number's range has no unit; name rad when the value was an angle ("89 deg").
-      const bool angle = d == dim::none && v.Scalar().find_first_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos;
+      char* unit = nullptr;
+      std::strtod(v.Scalar().c_str(), &unit);
+      const bool angle = d == dim::none && std::string(unit).find_first_not_of(" \t") != std::string::npos;
       fail(key, v, bound.requirement(x, d) + (angle && bound.contains(x) ? " rad" : ""));
     }
     return x;

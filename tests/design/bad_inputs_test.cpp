@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "input/case_reader.hpp"
+#include "cli/calibrate_command.hpp"
 #include "cli/contact_command.hpp"
 #include "cli/optimize_command.hpp"
 #include "cli/pareto_command.hpp"
@@ -56,6 +57,12 @@ int refuse(const std::string& file, const fs::path& out, std::string& err) {
     a.out = out.string();
     a.no_figures = true;
     rc = file[0] == 's' ? run_sweep(a) : file[0] == 'o' ? run_optimize(a) : run_pareto(a);
+  } else if (file.rfind("calibrate-", 0) == 0) {
+    StudyArgs a;
+    a.study = path;
+    a.out = out.string();
+    a.no_figures = true;
+    rc = run_calibrate(a);
   } else if (file.rfind("profile-", 0) == 0) {
     ContactArgs a;
     a.wheel = path;

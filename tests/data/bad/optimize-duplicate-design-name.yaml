@@ -1,0 +1,10 @@
+name: bad optimisation
+base: radial
+scenarios:
+  - name: spiral entry
+    set: {run.duration: "1 s"}
+design:
+  - {name: k_S, path: vehicle.interaxle.shear_stiffness, lower: "1e5 lbf/ft", upper: "1e7 lbf/ft", scale: log}
+  - {name: k_S, path: vehicle.interaxle.bending_stiffness, lower: "1e4 lbf*ft/rad", upper: "1e7 lbf*ft/rad", scale: log}
+objective: {metric: wear_work, aggregate: weighted_sum}
+solver: {algorithm: bobyqa, max_evaluations: 6, seed: 1}
