@@ -107,5 +107,19 @@ TEST(CalibrateCommand, AFractionalIterationBudgetIsRefusedNamingTheKey) {
   EXPECT_FALSE(fs::exists(dir / "run"));
 }
 
+// A trace longer than its scenario's run was compared with the run's last sample, silently.
+TEST(CalibrateCommand, ATraceBeyondTheRunIsRefusedNamingItsTimesAndTheDuration) {
+  const testing::TempFolder dir;
+  StudyArgs a;
+  a.study = "tests/data/bad/calibrate-trace-beyond-run.yaml";
+  a.out = (dir / "out").string();
+  a.no_figures = true;
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(run_calibrate(a), 2);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("times up to 2 s, beyond the run's duration of 1 s (run.duration)"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace truckopt

@@ -186,6 +186,51 @@ TEST(CaseUnknownKey, EverySectionSuggestsTheKeyMeant) {
   EXPECT_EQ(suggestion("    spin_inertia:", "    spin_inertai:"), "(did you mean 'spin_inertia'?)");
 }
 
+// A spiral and a curve with no curvature key once read as tangent track: a silently
+// different run. The key is now missing; explicit tangent track (no curve) still reads.
+TEST(CaseTrack, ACurveWithoutItsCurvatureIsMissingNotTangentTrack) {
+  const std::string m = error_of(baseline_with("  degree_of_curve: \"2.5 deg\"", ""));
+  EXPECT_NE(m.find("key 'track.degree_of_curve': missing (a track with a spiral or a curve needs degree_of_curve "
+                   "or radius)"),
+            std::string::npos)
+      << m;
+  std::string tangent = baseline_with("  degree_of_curve: \"2.5 deg\"", "");
+  for (const std::string& length : {std::string("spiral_length: \"150 ft\""), std::string("curve_length: \"500 ft\"")})
+    tangent.replace(tangent.find(length), length.size(), length.substr(0, length.find(':')) + ": 0");
+  EXPECT_EQ(error_of(tangent), "");
+}
+
+// Values the domain allows but no freight car has are refused with key, value and range.
+TEST(CasePlausibility, AnImplausibleValueNamesKeyValueAndRangeWithItsUnit) {
+  EXPECT_NE(error_of(baseline_with("friction_coefficient: 0.5", "friction_coefficient: 1e308"))
+                .find("key 'vehicle.wheel_rail.friction_coefficient': must be from 0.02 to 1, got '1e308'"),
+            std::string::npos);
+  EXPECT_NE(error_of(baseline_with("friction_coefficient: 0.5", "friction_coefficient: 0"))
+                .find("must be from 0.02 to 1, got '0'"),
+            std::string::npos);
+  EXPECT_NE(error_of(baseline_with("mass: \"76.6 slug\"", "mass: \"76600 slug\""))
+                .find("key 'vehicle.wheelset.mass': must be from 500 to 5000 kg, got '76600 slug'"),
+            std::string::npos);
+}
+
+// The superelevation that follows from a speed is refused under the key given: the speed,
+// not a superelevation the file never wrote.
+TEST(CasePlausibility, ASpeedThatNeedsAnImpossibleSuperelevationNamesTheSpeed) {
+  const std::string m = error_of(baseline_with("speed: \"50 ft/s\"", "speed: \"150 ft/s\""));
+  EXPECT_NE(m.find("key 'run.speed': at 45.72 m/s with run.cant_deficiency 0 rad"), std::string::npos) << m;
+  EXPECT_EQ(m.find("superelevation must be below 0.2 rad"), std::string::npos) << m;
+  EXPECT_NE(error_of(baseline_with("cant_deficiency: \"0 deg\"", "cant_deficiency: \"89 deg\""))
+                .find("key 'run.cant_deficiency': must be from -0.3 to 0.3 rad, got '89 deg'"),
+            std::string::npos);
+}
+
+// The first unknown key is the error, before a bad value read earlier in the file.
+TEST(CaseUnknownKey, TheFirstUnknownKeyIsRefusedBeforeAnyValueIsRead) {
+  const std::string m = error_of(baseline_with("friction_coefficient: 0.5", "friction_coefficient: -0.5") +
+                                 "colour: red\n");
+  EXPECT_NE(m.find("key 'colour': unknown key"), std::string::npos) << m;
+}
+
 #ifdef TRUCKOPT_EXE
 // The command line: bad input ends with exit code 2 and one line naming file, line, key.
 using testing::CliResult;

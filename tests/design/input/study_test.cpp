@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "input/catalog.hpp"
 #include "support/cases.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -56,6 +58,50 @@ TEST(StudyScenario, SetsASuperelevationTheBaseCaseOmitsAsACantHeight) {
                                               "study.yaml", sets);
   EXPECT_EQ(c.curve.superelevation, std::asin(3 * 0.0254 / 1.524));
   EXPECT_EQ(sets, std::vector<std::string>{"track.superelevation=3 in"});
+}
+
+// The ConfigError message of reading the optimisation study `yaml` ("" if it reads).
+std::string study_refusal(const std::string& yaml) {
+  const testing::TempFolder dir;
+  const std::string path = (dir / "study.yaml").string();
+  std::ofstream(path) << yaml;
+  try {
+    read_study(path, {}, StudyKind::optimize);
+  } catch (const ConfigError& e) {
+    return std::string(e.what()).substr(path.size());
+  }
+  return "";
+}
+
+const std::string kDesign =
+    "design:\n  - {name: k_S, path: vehicle.interaxle.shear_stiffness, lower: \"1e5 lbf/ft\", upper: \"1e7 lbf/ft\"}\n";
+
+// A scenario of weight 0 was run and then ignored; a negative one rewarded wear.
+TEST(StudyScenario, AZeroOrNegativeWeightIsRefused) {
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - {name: a, weight: 0}\n" + kDesign),
+            ":3:23: key 'scenarios[0].weight': must be positive, got '0'");
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - {name: a, weight: -2}\n" + kDesign),
+            ":3:23: key 'scenarios[0].weight': must be positive, got '-2'");
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - {name: a, weight: 2}\n" + kDesign), "");
+}
+
+// Two scenarios or design variables of one name shared their rows in the results.
+TEST(StudyScenario, DuplicateScenarioOrDesignNamesAreRefused) {
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - {name: a}\n  - {name: a, set: {run.speed: 40 ft/s}}\n" +
+                          kDesign),
+            ":4:12: key 'scenarios[1].name': scenario 'a' is given twice (each must be unique: they name results), "
+            "got 'a'");
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - {name: a}\n" + kDesign +
+                          "  - {name: k_S, path: vehicle.interaxle.bending_stiffness, lower: 0, upper: 1e7}\n"),
+            ":6:12: key 'design[1].name': design variable 'k_S' is given twice (each must be unique: they name "
+            "results), got 'k_S'");
+}
+
+// A scenario's set error points at the study's set entry, not at the base case.
+TEST(StudyScenario, ASetErrorPointsAtTheStudysLine) {
+  EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - name: a\n    set:\n      run.speed: fast\n" + kDesign),
+            ":5:18: key 'scenarios[0].set.run.speed': expected a number, got 'fast' (expected a speed (m/s, ft/s, "
+            "mph, kph))");
 }
 
 }  // namespace

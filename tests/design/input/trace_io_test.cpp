@@ -70,5 +70,20 @@ TEST(TraceIo, RefusesUnusableFilesNamingLineAndColumn) {
   EXPECT_THROW(read_trace("/nonexistent/trace.csv"), ConfigError);
 }
 
+// A reference time before the run's start has no model output to compare with: refused,
+// not compared with the first sample.
+TEST(TraceReader, ANegativeTimeIsRefusedWithItsLine) {
+  std::string text = "time [s],ws1_aoa [rad]\n";
+  for (int i = -2; i < 10; ++i) text += std::to_string(0.01 * i) + ",0\n";
+  try {
+    parse_trace(text, "early.csv");
+    FAIL() << "a negative time was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("early.csv:2:1: time -0.020000 is before the start of the run"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace truckopt

@@ -22,6 +22,27 @@ std::string refusal(const std::string& assignment) {
   return "";
 }
 
+// yaml-cpp's Load reads the first document and ignores the rest silently.
+TEST(ParseYaml, ASecondDocumentIsRefusedWithItsLine) {
+  try {
+    parse_yaml("name: a\nrun: {speed: 1}\n---\nrun: {speed: 2}\n", "case.yaml");
+    FAIL() << "a second document was ignored";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "case.yaml:4: a second YAML document (after '---'); expected one document per file");
+  }
+  EXPECT_NO_THROW(parse_yaml("---\nname: a\n", "case.yaml"));  // one document, marked
+}
+
+// A NUL ends a value for every C string function: "0.3\0 m" would read as 0.3 in SI.
+TEST(ParseYaml, ANulByteIsRefusedWithItsLineAndColumn) {
+  try {
+    parse_yaml(std::string("name: a\nlength: \"0.3\0 m\"\n", 25), "case.yaml");
+    FAIL() << "a NUL byte was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "case.yaml:2:13: a NUL byte (expected text: is this a binary or damaged file?)");
+  }
+}
+
 TEST(ApplyOverride, AddsADocumentedKeyTheCaseOmits) {
   YAML::Node doc = baseline_document();
   ASSERT_FALSE(doc["track"]["superelevation"]);
