@@ -42,6 +42,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);
   Section root(root_node, "", path);
+  root.expect({"name", "base", "parameters", "scenarios", "fit", "threads"});  // the first unknown key is the error
   CalibrationStudy s;
   s.name = root.text_or("name", "calibration");
   s.base_source = root.text("base");
@@ -54,6 +55,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   std::vector<std::string> names, paths;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section v(list[i], "parameters[" + std::to_string(i) + "]", path);
+    v.expect({"name", "path", "lower", "upper", "scale", "start", "truth"});
     DesignVariable dv = read_design_variable(v, s.car, "linear");
     refuse_duplicate(v, "path", dv.path, paths, "parameter path");
     refuse_duplicate(v, "name", dv.name, names, "parameter");
@@ -75,6 +77,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   std::vector<std::string> scenario_names;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     Section sc(scenarios[i], "scenarios[" + std::to_string(i) + "]", path);
+    sc.expect({"name", "base", "set", "trace", "sigma"});
     std::vector<std::string> sets;
     const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     if (i == 0) s.first_sets = sets;

@@ -244,11 +244,14 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
     if (!st.IsSequence() || st.size() != static_cast<std::size_t>(kStateCount))
       ini.fail("state", st, "expected a list of 46 numbers in SI (the Appendix C order)");
     c.initial = State::Zero();
+    // Each a plain finite number in SI (yaml-cpp's as<double> takes ".nan" and ".inf").
     for (int k = 0; k < kStateCount; ++k) {
+      const std::string what = "element " + std::to_string(k + 1) + ": expected a finite number in SI";
+      if (!st[k].IsScalar()) ini.fail("state", st[k], what);
       try {
-        (*c.initial)[k] = st[k].as<double>();
-      } catch (const YAML::Exception&) {
-        ini.fail("state", st[k], "expected a number");
+        (*c.initial)[k] = parse_quantity(st[k].Scalar(), dim::none);
+      } catch (const std::invalid_argument&) {
+        ini.fail("state", st[k], what);
       }
     }
     ini.finish();
