@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "input/catalog.hpp"
@@ -102,6 +103,25 @@ TEST(StudyScenario, ASetErrorPointsAtTheStudysLine) {
   EXPECT_EQ(study_refusal("base: radial\nscenarios:\n  - name: a\n    set:\n      run.speed: fast\n" + kDesign),
             ":5:18: key 'scenarios[0].set.run.speed': expected a number, got 'fast' (expected a speed (m/s, ft/s, "
             "mph, kph))");
+}
+
+// The plausible ranges are generous: every committed study and every case under results/
+// (resolved configurations, sweep points, designs found) still reads.
+TEST(CommittedInputs, EveryStudyAndCaseUnderResultsStillReads) {
+  EXPECT_NO_THROW(read_study("results/radial-truck/study.yaml", {}, StudyKind::optimize));
+  EXPECT_NO_THROW(read_study("results/pareto/study.yaml", {}, StudyKind::pareto));
+  EXPECT_NO_THROW(read_study("tests/data/pareto_small.yaml", {}, StudyKind::pareto));
+  ContactTableCache tables;
+  int cases = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator("results")) {
+    if (e.path().extension() != ".yaml") continue;
+    const YAML::Node doc = load_yaml_file(e.path().string());
+    if (!doc.IsMap() || !doc["vehicle"]) continue;  // a study, not a case
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(read_case(doc, e.path().string(), &tables));
+    ++cases;
+  }
+  EXPECT_GT(cases, 40);
 }
 
 }  // namespace
