@@ -51,18 +51,16 @@ int refuse(const std::string& file, const fs::path& out, std::string& err) {
     a.out = out.string();
     a.no_figures = true;
     rc = run_simulate(a);
-  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0 || file.rfind("pareto-", 0) == 0) {
+  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0 || file.rfind("pareto-", 0) == 0 ||
+             file.rfind("calibrate-", 0) == 0) {
     StudyArgs a;
     a.study = path;
     a.out = out.string();
     a.no_figures = true;
-    rc = file[0] == 's' ? run_sweep(a) : file[0] == 'o' ? run_optimize(a) : run_pareto(a);
-  } else if (file.rfind("calibrate-", 0) == 0) {
-    StudyArgs a;
-    a.study = path;
-    a.out = out.string();
-    a.no_figures = true;
-    rc = run_calibrate(a);
+    rc = file[0] == 's'   ? run_sweep(a)
+         : file[0] == 'o' ? run_optimize(a)
+         : file[0] == 'p' ? run_pareto(a)
+                          : run_calibrate(a);
   } else if (file.rfind("profile-", 0) == 0) {
     ContactArgs a;
     a.wheel = path;
