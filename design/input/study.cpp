@@ -91,13 +91,14 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
 
 // A design bound (`lower` or `upper`) in the parameter's dimension, physical domain and
 // plausible range: an optimiser must not search where no case may be read.
-double read_bound(Section& v, const std::string& key, const VehicleParameter& p) {
+double read_bound(Section& v, const std::string& key, const VehicleParameter& p, const std::string& name) {
   const double x = v.quantity(key, p.dimension, Bound::any);
   if (!p.domain.contains(x))
     v.fail(key, v.raw(key), "outside the physical domain of " + p.path() + " (" + p.domain.describe() + ")");
   if (!p.domain.is_plausible(x))
     v.fail(key, v.raw(key),
-           "outside the plausible range of " + p.path() + " (" + p.domain.describe_plausible(p.dimension) + ")");
+           "'" + name + "' is outside the plausible range of " + p.path() + " (" +
+               p.domain.describe_plausible(p.dimension) + ")");
   return x;
 }
 
@@ -112,8 +113,8 @@ DesignVariable read_design_variable(Section& v, const VehicleParams& base, const
     v.fail("path", v.raw("path"), e.what());
   }
   dv.name = v.text_or("name", dv.path);
-  dv.lower = read_bound(v, "lower", *dv.parameter);
-  dv.upper = read_bound(v, "upper", *dv.parameter);
+  dv.lower = read_bound(v, "lower", *dv.parameter, dv.name);
+  dv.upper = read_bound(v, "upper", *dv.parameter, dv.name);
   const std::string scale = v.text_or("scale", default_scale);
   if (scale != "linear" && scale != "log") v.fail("scale", v.raw("scale"), "expected linear or log");
   dv.log_scale = scale == "log";
