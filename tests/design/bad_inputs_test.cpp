@@ -91,7 +91,9 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
   const fs::path out = dir / "out";
   for (const BadInput& b : corpus) {
     SCOPED_TRACE(b.file);
-    if (b.file.rfind("profile-", 0) == 0 && !fs::exists("../shared/data/profiles")) continue;
+    if ((b.file.rfind("profile-", 0) == 0 || b.file == "case-profile-wheel-in-mm.yaml") &&
+        !fs::exists("../shared/data/profiles"))
+      continue;
     fs::remove_all(out);
     std::string err;
     EXPECT_EQ(refuse(b.file, out, err), 2);
