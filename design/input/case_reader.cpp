@@ -263,12 +263,16 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
   try {
     c.contact_table = contact_table_for(c.contact, cache);
   } catch (const ConfigError& e) {
-    // The table's or profile's own file and line, after the case key that names it.
-    const std::string key = c.contact.type == "table" ? "file"
-                            : std::string(e.what()).rfind(c.contact.rail_file, 0) == 0 ||
-                                      std::string(e.what()).find("/" + c.contact.rail_file + ":") != std::string::npos
-                                ? "rail"
-                                : "wheel";
+    // The table's or profile's own file and line, after the case key that names the file.
+    const std::string what = e.what();
+    const auto names = [&](const std::string& file) {
+      return !file.empty() && what.find(file + ":") != std::string::npos;
+    };
+    const std::string key = c.contact.type == "table"  ? "file"
+                            : names(c.contact.rail_file)  ? "rail"
+                            : names(c.contact.wheel_file) ? "wheel"
+                                                          : "";
+    if (key.empty()) throw;
     const YAML::Node at = root_node["contact"][key];
     if (!at) throw;
     throw ConfigError(where(source, at) + ": key 'contact." + key + "': " + e.what(), "contact." + key, e.what());
