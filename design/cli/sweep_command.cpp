@@ -144,6 +144,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
     for (const auto& kv : set) {
       if (!kv.second.IsScalar()) root.fail("set", kv.second, "expected a value");
       s.fixed.push_back(kv.first.as<std::string>() + "=" + kv.second.Scalar());
+      s.written_at[kv.first.Scalar()] = where(path, kv.second) + ": key 'set." + kv.first.Scalar() + "'";
     }
   }
   const bool grid = root.has("grid"), list = root.has("list");
@@ -152,6 +153,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   std::vector<std::vector<std::string>> columns;
   for (const std::string& key : values.keys()) {
     s.keys.push_back(key);
+    s.written_at[key] = where(path, doc[grid ? "grid" : "list"][key]) + ": key '" + values.full(key) + "'";
     columns.push_back(read_values(values, key));
     if (key == "base")
       for (std::size_t i = 0; i < columns.back().size(); ++i)
@@ -238,7 +240,13 @@ std::vector<CurveEntryCase> point_cases(const Sweep& s) {
     for (const std::string& o : s.fixed) apply_override(doc, o, source);
     for (const auto& [key, value] : p.settings)
       if (key != "base") apply_override(doc, key + "=" + value, source);
-    cases.push_back(read_case(doc, source, &contacts));
+    try {
+      cases.push_back(read_case(doc, source, &contacts));
+    } catch (const ConfigError& e) {
+      const auto at = s.written_at.find(e.key());  // a value the study set or swept
+      if (at == s.written_at.end()) throw;
+      throw ConfigError(at->second + " (point " + p.label() + "): " + e.reason(), e.key(), e.reason());
+    }
   }
   return cases;
 }

@@ -15,6 +15,7 @@
 //   threads: 2
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +42,9 @@ struct Sweep {
   std::string source;                  // the study file
   std::string base;                    // the default case (catalog name or path)
   std::vector<std::string> fixed;      // key=value for every point
+  // Where each set and swept key is written ("FILE:LINE:COL: key 'set.run.speed'"), so that
+  // an error about its value points there, not at the base case.
+  std::map<std::string, std::string> written_at;
   std::vector<std::string> keys;       // the swept keys, in order
   std::vector<SweepPoint> points;
   std::vector<std::string> keep;       // channel names
