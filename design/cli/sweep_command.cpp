@@ -131,6 +131,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   YAML::Node doc = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(doc, o, path);
   Section root(doc, "", path);
+  root.expect({"name", "base", "set", "grid", "list", "keep", "plots", "threads"});  // the first unknown key is the error
   Sweep s;
   s.source = path;
   s.name = root.text("name");
