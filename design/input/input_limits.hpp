@@ -53,6 +53,9 @@ std::string read_input_file(const std::string& path, std::size_t limit = kMaxInp
 // The same checks without reading, for readers that stream the file themselves.
 void check_input_file(const std::string& path, std::size_t limit = kMaxInputFileBytes,
                       const char* kind = "an input file");
+// Refuses (ConfigError "SOURCE:LINE:COLUMN") a NUL byte in a text: every C string function
+// stops there, so "0.3\0 m" would read as 0.3 in SI, its unit silently dropped.
+void check_text(const std::string& text, const std::string& source);
 
 // Refuses (ConfigError at `where`, naming the key) a run whose fixed-step integration would
 // take more than kMaxIntegrationSteps steps, or whose output would hold more than

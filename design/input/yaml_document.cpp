@@ -13,8 +13,16 @@
 namespace truckopt {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  check_text(text, source);
   try {
-    return YAML::Load(text);
+    // One document: a second (after '---') would be ignored silently.
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark m = documents[1].Mark();
+      throw ConfigError(source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) +
+                        ": a second YAML document (after '---'); expected one document per file");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": malformed YAML: " + e.msg);

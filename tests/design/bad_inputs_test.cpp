@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "input/case_reader.hpp"
+#include "cli/calibrate_command.hpp"
 #include "cli/contact_command.hpp"
 #include "cli/optimize_command.hpp"
 #include "cli/pareto_command.hpp"
@@ -50,12 +51,16 @@ int refuse(const std::string& file, const fs::path& out, std::string& err) {
     a.out = out.string();
     a.no_figures = true;
     rc = run_simulate(a);
-  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0 || file.rfind("pareto-", 0) == 0) {
+  } else if (file.rfind("study-", 0) == 0 || file.rfind("optimize-", 0) == 0 || file.rfind("pareto-", 0) == 0 ||
+             file.rfind("calibrate-", 0) == 0) {
     StudyArgs a;
     a.study = path;
     a.out = out.string();
     a.no_figures = true;
-    rc = file[0] == 's' ? run_sweep(a) : file[0] == 'o' ? run_optimize(a) : run_pareto(a);
+    rc = file[0] == 's'   ? run_sweep(a)
+         : file[0] == 'o' ? run_optimize(a)
+         : file[0] == 'p' ? run_pareto(a)
+                          : run_calibrate(a);
   } else if (file.rfind("profile-", 0) == 0) {
     ContactArgs a;
     a.wheel = path;
@@ -86,7 +91,9 @@ TEST(BadInputs, EveryFileOfTheCorpusIsRefusedWithItsError) {
   const fs::path out = dir / "out";
   for (const BadInput& b : corpus) {
     SCOPED_TRACE(b.file);
-    if (b.file.rfind("profile-", 0) == 0 && !fs::exists("../shared/data/profiles")) continue;
+    if ((b.file.rfind("profile-", 0) == 0 || b.file == "case-profile-wheel-in-mm.yaml") &&
+        !fs::exists("../shared/data/profiles"))
+      continue;
     fs::remove_all(out);
     std::string err;
     EXPECT_EQ(refuse(b.file, out, err), 2);
