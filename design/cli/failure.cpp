@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "contact/contact_geometry_error.hpp"
+#include "contact/profile.hpp"
 #include "input/config_error.hpp"
 
 namespace truckopt {
@@ -49,7 +51,9 @@ std::string user_message(const std::exception& e) {
 }
 
 int exit_code(const std::exception& e, int otherwise) {
-  if (dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const YAML::Exception*>(&e)) return 2;
+  if (dynamic_cast<const ConfigError*>(&e) || dynamic_cast<const YAML::Exception*>(&e) ||
+      dynamic_cast<const ContactGeometryError*>(&e) || dynamic_cast<const ProfileError*>(&e))
+    return 2;
   if ((dynamic_cast<const std::invalid_argument*>(&e) || dynamic_cast<const std::out_of_range*>(&e)) &&
       is_conversion_text(e.what()))
     return 2;

@@ -1,7 +1,7 @@
 // What the user reads when a command ends on an exception: one line, in words (never a raw
 // C++ text such as "std::bad_alloc", "stod" or a json type error), and the exit code: 2 for
-// bad input (ConfigError, malformed YAML, a value that is not a number), 1 for a run that
-// failed (out of memory, anything else).
+// bad input (ConfigError, malformed YAML, a value that is not a number, profiles that make
+// no contact geometry), 1 for a run that failed (out of memory, anything else).
 #pragma once
 
 #include <exception>

@@ -25,6 +25,11 @@ bool ContactTableData::IsValid(std::string* why) const {
     for (const auto* col : {&r_left, &r_right, &delta_left, &delta_right, &roll})
       if (!std::isfinite((*col)[i]))
         return fail("contact table has a non-finite value in row " + std::to_string(i + 1));
+    if (i > 0)  // the interpolant's slopes must be finite too (a step near 1e-300 overflows)
+      for (const auto* col : {&r_left, &r_right, &delta_left, &delta_right, &roll})
+        if (!std::isfinite(((*col)[i] - (*col)[i - 1]) / h))
+          return fail("contact table changes too steeply for its step between rows " +
+                      std::to_string(i) + " and " + std::to_string(i + 1));
     if (!(r_left[i] > 0.0 && r_right[i] > 0.0))
       return fail("contact table rolling radius must be positive (row " +
                   std::to_string(i + 1) + ")");

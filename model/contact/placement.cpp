@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <vector>
+
+#include "contact/contact_geometry_error.hpp"
 
 namespace truckopt {
 
@@ -12,6 +13,9 @@ bool WheelsetPlacement::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
+  for (double v : {track_gauge, gauge_depth, rail_cant, back_to_back, tape_circle_distance,
+                   nominal_rolling_radius})
+    if (!std::isfinite(v)) return fail("every dimension must be a finite number");
   if (!(track_gauge > 0 && back_to_back > 0 && back_to_back < track_gauge))
     return fail("need 0 < back_to_back < track_gauge");
   if (!(gauge_depth >= 0 && tape_circle_distance > 0 && nominal_rolling_radius > 0))
@@ -55,9 +59,9 @@ void monotone_stretch(const std::vector<double>& y, const std::vector<double>& z
 Profile place_wheel(const ProfilePoints& wheel, const WheelsetPlacement& p,
                     std::optional<double> flange_back_y) {
   std::string why;
-  if (!p.IsValid(&why)) throw std::invalid_argument("placement: " + why);
+  if (!p.IsValid(&why)) throw ContactGeometryError("placement: " + why);
   if (wheel.y.size() < Profile::kMinPoints || wheel.y.size() != wheel.z.size())
-    throw std::invalid_argument(wheel.name + ": too few points");
+    throw ContactGeometryError(wheel.name + ": too few points");
   // Lowest point = flange tip; the tread and flange are the monotone stretch through it.
   const std::size_t tip = std::min_element(wheel.z.begin(), wheel.z.end()) - wheel.z.begin();
   std::size_t lo, hi;
@@ -73,7 +77,7 @@ Profile place_wheel(const ProfilePoints& wheel, const WheelsetPlacement& p,
   const double toward_tread = flange_low ? 1.0 : -1.0;
   const double tape = back + toward_tread * p.tape_circle_distance;
   if (tape < ry.front() || tape > ry.back())
-    throw std::invalid_argument(wheel.name + ": the tape circle lies outside the profile");
+    throw ContactGeometryError(wheel.name + ": the tape circle lies outside the profile");
   const double z_tape = raw.height(tape);
   std::vector<double> yw, R;
   for (std::size_t i = 0; i < ry.size(); ++i) {
@@ -87,9 +91,9 @@ Profile place_wheel(const ProfilePoints& wheel, const WheelsetPlacement& p,
 
 Profile place_rail(const ProfilePoints& rail, GaugeSide gauge_side, const WheelsetPlacement& p) {
   std::string why;
-  if (!p.IsValid(&why)) throw std::invalid_argument("placement: " + why);
+  if (!p.IsValid(&why)) throw ContactGeometryError("placement: " + why);
   if (rail.y.size() < Profile::kMinPoints || rail.y.size() != rail.z.size())
-    throw std::invalid_argument(rail.name + ": too few points");
+    throw ContactGeometryError(rail.name + ": too few points");
   // The left rail's gauge face looks toward -y; the cant turns its top toward the centre
   // (counter-clockwise in the (y, z) plane).
   const double flip = gauge_side == GaugeSide::negative_y ? 1.0 : -1.0;
@@ -123,7 +127,7 @@ Profile place_rail(const ProfilePoints& rail, GaugeSide gauge_side, const Wheels
     }
     k = next;
   }
-  if (!found) throw std::invalid_argument(rail.name + ": the gauge face does not reach the gauge depth");
+  if (!found) throw ContactGeometryError(rail.name + ": the gauge face does not reach the gauge depth");
   return head.shifted(0.5 * p.track_gauge - y_gauge, -z_top);
 }
 

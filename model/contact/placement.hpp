@@ -42,6 +42,10 @@ struct ProfilePoints {
   std::string name;
 };
 
+// Both placements throw ContactGeometryError (contact_geometry_error.hpp) for an invalid
+// placement or an outline they cannot place, ProfileError when the placed points make no
+// profile.
+
 // The left wheel's rolling radius against y_w. The flange is found as the profile's lowest
 // point, its back as the end of the profile beyond it; the tape circle lies
 // tape_circle_distance from the back toward the tread and has the nominal radius. The

@@ -78,6 +78,13 @@ Profile::Profile(std::vector<double> y, std::vector<double> z, std::string name)
     const double upper = y_[i + 1] - y_[i];
     m_[i] = (rhs[i] - upper * m_[i + 1]) / diag[i];
   }
+  // Finite points can still overflow the spline: spacings near 1e-300 or spans near 1e308.
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(m_[i]))
+      throw ProfileError(describe_point(name_, i + 1, y_[i], z_[i]) +
+                             ": the spline through the points overflows (points too close together "
+                             "or too far apart)",
+                         i + 1);
 }
 
 Profile Profile::sample(const std::function<double(double)>& f, double y0, double y1,

@@ -39,7 +39,8 @@ class Profile {
   static constexpr std::size_t kMinPoints = 4;
 
   // Throws ProfileError: fewer than kMinPoints points, y and z of different sizes, a
-  // non-finite coordinate, or y not strictly increasing (the first offending point).
+  // non-finite coordinate, y not strictly increasing (the first offending point), or a
+  // spline that overflows.
   Profile(std::vector<double> y, std::vector<double> z, std::string name);
 
   // Builds a profile from an analytic shape f(y), m -> m, sampled from y0 to y1 (both

@@ -22,10 +22,12 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "contact/contact_geometry_error.hpp"
 #include "contact/contact_table.hpp"
 
 namespace truckopt {
@@ -44,6 +46,31 @@ struct RigidContactOptions {
   double climb_angle = 0.7854;  // rad; once the flange contact angle has exceeded this (45
                                 // deg) and falls back 1 deg below its maximum, the wheel is
                                 // climbing over the rail: the table ends
+
+  // Bounds on the work one table may take: rows on each side of the centre, and samples of
+  // one scan of the wheel (a 0.15 m wheel at the default scan step takes 600; 4000 allow a
+  // profile 1 m wide, well beyond any wheel).
+  static constexpr double kMaxHalfRows = 1e4;
+  static constexpr double kMaxScanPoints = 4000;
+
+  // Finite values, 0 < step < max_shift, at most kMaxHalfRows rows each side, positive
+  // scan_step and roll_window, non-negative two_point_tolerance.
+  bool IsValid(std::string* why) const {
+    auto fail = [&](const std::string& m) {
+      if (why) *why = "rigid contact: " + m;
+      return false;
+    };
+    for (double v : {max_shift, step, scan_step, flange_top_margin, roll_window, two_point_tolerance,
+                     climb_angle})
+      if (!std::isfinite(v)) return fail("an option is not a finite number");
+    if (!(step > 0.0 && max_shift > step)) return fail("need 0 < table step < table half range");
+    if (max_shift / step > kMaxHalfRows)
+      return fail("the table half range over its step gives more than " +
+                  std::to_string(static_cast<long>(kMaxHalfRows)) + " rows on each side");
+    if (!(scan_step > 0.0 && roll_window > 0.0 && two_point_tolerance >= 0.0))
+      return fail("scan_step and roll_window must be positive, two_point_tolerance not negative");
+    return true;
+  }
 };
 
 // One contact solution.
@@ -82,7 +109,7 @@ Gap gap(const Wheel& wheel, const Rail& rail, double shift, double roll, double 
   const double c = std::cos(roll), s = std::sin(roll);
   const double R = wheel.height(yw), R1 = wheel.slope(yw), R2 = wheel.curvature(yw);
   const double y = shift + yw * c + R * s;
-  if (y < rail.y_min() || y > rail.y_max()) return {0, 0, 0, false};
+  if (!(y >= rail.y_min() && y <= rail.y_max())) return {0, 0, 0, false};  // NaN too
   const double dy = c + R1 * s, d2y = R2 * s;
   const double zr1 = rail.slope(y);
   Gap out;
@@ -115,11 +142,31 @@ double refine(const Wheel& wheel, const Rail& rail, double shift, double roll, d
   return x;
 }
 
+// Throws ContactGeometryError unless both profiles span a finite stretch of y and one scan
+// of the wheel stays within RigidContactOptions::kMaxScanPoints samples.
+template <class Wheel, class Rail>
+void check_geometry(const Wheel& wheel, const Rail& rail, double scan_step) {
+  const auto spans = [](double lo, double hi) { return std::isfinite(lo) && std::isfinite(hi) && hi > lo; };
+  if (!spans(wheel.y_min(), wheel.y_max()) || !spans(rail.y_min(), rail.y_max()))
+    throw ContactGeometryError("rigid contact: a profile does not span a finite lateral range");
+  const double width = wheel.y_max() - wheel.y_min();
+  if (!(width / scan_step <= RigidContactOptions::kMaxScanPoints)) {
+    std::ostringstream m;
+    m.precision(4);
+    m << "rigid contact: the wheel profile is " << width << " m wide, more than the "
+      << RigidContactOptions::kMaxScanPoints * scan_step
+      << " m a contact search scans (a wheel is about 0.15 m: is its length unit right?)";
+    throw ContactGeometryError(m.str());
+  }
+}
+
+// Needs check_geometry(wheel, rail, scan_step) to have passed (it bounds the samples).
 template <class Wheel, class Rail>
 Minimum smallest_gap(const Wheel& wheel, const Rail& rail, double shift, double roll,
                      double scan_step) {
   const double lo = wheel.y_min(), hi = wheel.y_max();
-  const int n = std::max(2, static_cast<int>(std::ceil((hi - lo) / scan_step)));
+  const double cells = std::min(std::ceil((hi - lo) / scan_step), RigidContactOptions::kMaxScanPoints);
+  const int n = cells > 2.0 ? static_cast<int>(cells) : 2;
   const double h = (hi - lo) / n;
   // Local minima of the sampled gap, each refined.
   std::vector<double> g(n + 1);
@@ -158,13 +205,15 @@ Minimum smallest_gap(const Wheel& wheel, const Rail& rail, double shift, double 
 // spurious roots where rolling swings the flange top sideways into the rail face. Returns
 // nothing when no roll in the window lets both wheels touch: past the fold where the
 // flange contact angle nears atan(2a/r), pushing the wheelset further over would need it
-// to climb the rail.
+// to climb the rail; also when no roll gives a finite contact (the wheel never over the
+// rail). Throws ContactGeometryError for geometry no search can handle (check_geometry).
 template <class Wheel, class Rail>
 std::optional<RigidContactPoint> solve_rigid_contact_at(const Wheel& wheel, const Rail& rail,
                                                         double shift, double roll_guess = 0.0,
                                                         double roll_window = 0.05,
                                                         const RigidContactOptions& opt = {}) {
   using namespace rigid_contact_detail;
+  check_geometry(wheel, rail, opt.scan_step);
   // The right wheel's gap at (shift, roll) is the left wheel's at (-shift, -roll).
   auto imbalance = [&](double roll) {
     return smallest_gap(wheel, rail, shift, roll, opt.scan_step).gap -
@@ -175,7 +224,7 @@ std::optional<RigidContactPoint> solve_rigid_contact_at(const Wheel& wheel, cons
   double half = 2e-4, a = roll_guess - half, b = roll_guess + half;
   double fa = imbalance(a), fb = imbalance(b);
   while (!(fa <= 0.0 && fb >= 0.0)) {
-    if (half >= roll_window) return std::nullopt;
+    if (!(half < roll_window)) return std::nullopt;  // a NaN window too: no endless widening
     half = std::min(2.0 * half, roll_window);
     if (fa > 0.0) fa = imbalance(a = roll_guess - half);
     if (fb < 0.0) fb = imbalance(b = roll_guess + half);
@@ -199,6 +248,7 @@ std::optional<RigidContactPoint> solve_rigid_contact_at(const Wheel& wheel, cons
   }
   const Minimum gl = smallest_gap(wheel, rail, shift, roll, opt.scan_step);
   const Minimum gr = smallest_gap(wheel, rail, -shift, -roll, opt.scan_step);
+  if (!std::isfinite(roll) || !std::isfinite(gl.gap) || !std::isfinite(gr.gap)) return std::nullopt;
   RigidContactPoint p;
   p.roll = roll;
   p.lift = -0.5 * (gl.gap + gr.gap);
@@ -221,8 +271,9 @@ std::optional<RigidContactPoint> solve_rigid_contact_at(const Wheel& wheel, cons
 template <class Wheel, class Rail>
 RigidContactTable solve_rigid_contact(const Wheel& wheel, const Rail& rail,
                                       const RigidContactOptions& opt) {
-  if (!(opt.step > 0.0 && opt.max_shift > opt.step))
-    throw std::invalid_argument("rigid contact: bad table range or step");
+  std::string why;
+  if (!opt.IsValid(&why)) throw ContactGeometryError(why);
+  rigid_contact_detail::check_geometry(wheel, rail, opt.scan_step);
   double r_top = -std::numeric_limits<double>::infinity();
   const int n_scan = 2000;
   for (int i = 0; i <= n_scan; ++i)
@@ -238,6 +289,10 @@ RigidContactTable solve_rigid_contact(const Wheel& wheel, const Rail& rail,
     const double guess = k == 0 ? 0.0 : k == 1 ? pos[0].roll : 2.0 * pos[k - 1].roll - pos[k - 2].roll;
     const std::optional<RigidContactPoint> p =
         solve_rigid_contact_at(wheel, rail, opt.step * i, guess, k == 0 ? 0.05 : opt.roll_window, opt);
+    if (!p && pos.empty())
+      throw ContactGeometryError(
+          "rigid contact: the centred wheelset touches neither rail (are the wheel and rail "
+          "profiles placed over each other, and in the same length unit?)");
     if (!p) {
       // Either the rigid contact folds (flange contact near atan(2a/r)), or a contact has
       // run to the end of the data of a profile.
@@ -262,7 +317,10 @@ RigidContactTable solve_rigid_contact(const Wheel& wheel, const Rail& rail,
     pos.push_back(*p);
   }
   const int m = static_cast<int>(pos.size()) - 1;
-  if (m < 2) throw std::runtime_error("rigid contact: table range too small");
+  if (m < 2)
+    throw ContactGeometryError("rigid contact: a usable contact at " + std::to_string(m + 1) +
+                               " shifts only, at least 3 are needed (the table stops at: " +
+                               t.end_reason + ")");
   double run_start = 0.0, last_jump = -std::numeric_limits<double>::infinity();
   for (int i = -m; i <= m; ++i) {
     // A symmetric wheelset: the shift -y is the mirror image of +y.

@@ -4,13 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "contact/conicity.hpp"
+#include "input/catalog.hpp"
+#include "input/profile_io.hpp"
 #include "input/profile_table.hpp"
+#include "support/cli.hpp"
 #include "support/cases.hpp"
 #include "support/files.hpp"
 
@@ -108,6 +112,52 @@ TEST(ContactCommand, BrokenProfileExitsWithCodeTwo) {
   a.no_figures = true;
   EXPECT_EQ(run_contact(a), 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
+// The Manchester S1002 wheel written as a CSV in millimetres under a header that says
+// metres: a wheel 1000 times too large.
+std::string millimetre_wheel_read_as_metres(const testing::TempFolder& dir) {
+  const Profile w = read_simpack_profile(kProfiles + "MBench_S1002_v3.prw").profile;
+  const std::string path = (dir / "s1002_mm_as_m.csv").string();
+  std::ofstream f(path);
+  f << "y_m,z_m\n";
+  for (std::size_t i = 0; i < w.y().size(); ++i) f << 1000 * w.y()[i] << "," << 1000 * w.z()[i] << "\n";
+  return path;
+}
+
+TEST(ContactCommand, AMisScaledWheelExitsWithCodeTwoAndOneLine) {
+  REQUIRE_PROFILES();
+  const testing::TempFolder dir;
+  const std::string wheel = millimetre_wheel_read_as_metres(dir);
+  const testing::CliResult r = testing::run_cli(
+      "contact --wheel " + wheel + " --rail " + kProfiles + "MBench_UIC60_v3.prr --no-figures --out " +
+          (dir / "out").string(), dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // was a segmentation fault (-1 here)
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
+TEST(ContactCommand, ACaseOnAMisScaledWheelExitsWithCodeTwoAndOneLine) {
+  REQUIRE_PROFILES();
+  const testing::TempFolder dir;
+  const std::string wheel = millimetre_wheel_read_as_metres(dir);
+  const std::string case_file = (dir / "case.yaml").string();
+  {  // the worn case (contact: {type: profiles}) on the mis-scaled wheel
+    std::string yaml = catalog_yaml("worn");
+    const auto replace_line = [&](const std::string& key, const std::string& line) {
+      const std::size_t at = yaml.find("\n  " + key + ":") + 1, end = yaml.find('\n', at);
+      ASSERT_NE(at, 0u) << key;
+      yaml.replace(at, end + 1 - at, line);
+    };
+    replace_line("profiles_dir", "  profiles_dir: " + std::filesystem::absolute(kProfiles).string() + "\n");
+    replace_line("wheel", "  wheel: " + wheel + "\n");
+    replace_line("wheel_flange_back", "");
+    std::ofstream(case_file) << yaml;
+  }
+  const testing::CliResult r =
+      testing::run_cli("simulate " + case_file + " --no-figures --out " + (dir / "out").string(), dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 }  // namespace

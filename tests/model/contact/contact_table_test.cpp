@@ -188,6 +188,15 @@ TEST(ContactTableValidation, RejectsNonFiniteValues) {
   expect_rejected(c, "NaN angle in the first row");
 }
 
+TEST(ContactTableValidation, RejectsSlopesThatOverflowTheStep) {
+  // Finite values 1e300 apart on a 1e-10 m step: the Hermite slopes were infinite and
+  // every interpolated value NaN.
+  ContactTableData d = conical_table();
+  for (double& y : d.y) y *= 1e-8;
+  d.roll[20] = 1e300;
+  expect_rejected(d, "overflowing slope");
+}
+
 TEST(ContactTableValidation, RejectsNonFiniteExcursions) {
   // An interior NaN in y: the uniform-spacing test |y_i - (y_0 + h i)| > 1e-6 h is false
   // for NaN, so only an explicit finiteness check on y can catch it.

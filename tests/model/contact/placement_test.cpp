@@ -2,10 +2,13 @@
 // placement follows by hand.
 #include "contact/placement.hpp"
 
+#include "contact/contact_geometry_error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace truckopt {
 namespace {
@@ -121,6 +124,18 @@ TEST(Placement, RejectsImpossibleValues) {
   std::string why;
   EXPECT_FALSE(pl.IsValid(&why));
   EXPECT_FALSE(why.empty());
+}
+
+TEST(Placement, RejectsNonFiniteDimensions) {
+  // An infinite gauge passed every comparison and placed the rail at infinity.
+  for (double WheelsetPlacement::*field :
+       {&WheelsetPlacement::track_gauge, &WheelsetPlacement::gauge_depth, &WheelsetPlacement::tape_circle_distance,
+        &WheelsetPlacement::nominal_rolling_radius}) {
+    WheelsetPlacement pl = WheelsetPlacement::north_american_freight();
+    pl.*field = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(pl.IsValid(nullptr));
+    EXPECT_THROW(place_rail(rail_outline(), GaugeSide::negative_y, pl), ContactGeometryError);
+  }
 }
 
 }  // namespace

@@ -162,6 +162,13 @@ TEST(ProfileErrors, NonFiniteCoordinateNamesThePoint) {
                        5, "not finite");
 }
 
+TEST(ProfileErrors, ASplineThatOverflowsNamesAPoint) {
+  // Finite points 1e-300 m apart with heights 1 m apart: z'' overflowed to inf and every
+  // height between the points was NaN.
+  expect_profile_error([] { Profile({0.0, 1e-300, 2e-300, 3e-300}, {0.0, 1.0, 0.0, 1.0}, "tiny"); }, 2,
+                       "overflows");
+}
+
 TEST(ProfileErrors, YGoingBackNamesTheFirstOffendingPoint) {
   // A zig-zag: point 4 goes back.
   expect_profile_error(

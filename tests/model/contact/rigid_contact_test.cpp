@@ -13,12 +13,14 @@
 // table ends in the throat (FlangeContactStopsAtTheRollFold derives and checks this).
 #include "contact/rigid_contact.hpp"
 
+#include "contact/profile.hpp"
 #include "contact/profiles.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -237,6 +239,59 @@ TEST_F(RigidContact, BadTableOptionsThrow) {
   opt.step = 1e-3;
   opt.max_shift = 5e-4;
   EXPECT_THROW(solve_rigid_contact(*wheel_, *rail_, opt), std::invalid_argument);
+}
+
+// The analytic wheel as a spline through its points, with y and R scaled by `scale` (1000:
+// a profile in millimetres read as metres) and shifted sideways by `dy` (m).
+Profile sampled_wheel(const NewWheelProfile& w, double scale, double dy) {
+  return Profile::sample([&](double y) { return scale * w.height((y - dy) / scale); },
+                         scale * w.y_min() + dy, scale * w.y_max() + dy, scale * 1e-3, "sampled wheel");
+}
+
+TEST_F(RigidContact, AWheelInMillimetresReadAsMetresIsAGeometryErrorNotACrash) {
+  const Profile wheel = sampled_wheel(*wheel_, 1000.0, 0.0);
+  try {
+    solve_rigid_contact(wheel, *rail_, RigidContactOptions{});
+    FAIL() << "a 130 m wide wheel gave a table";
+  } catch (const ContactGeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("length unit"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RigidContact, AWheelThatNeverMeetsTheRailIsAGeometryErrorNotACrash) {
+  // Right size, placed half a metre outboard: no contact at the centred position.
+  const Profile wheel = sampled_wheel(*wheel_, 1.0, 0.5);
+  EXPECT_FALSE(solve_rigid_contact_at(wheel, *rail_, 0.0).has_value());
+  try {
+    solve_rigid_contact(wheel, *rail_, RigidContactOptions{});
+    FAIL() << "a wheel beside the rail gave a table";
+  } catch (const ContactGeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("touches neither rail"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RigidContact, OptionsThatAskForEndlessWorkAreRefused) {
+  const auto refused = [&](RigidContactOptions opt) {
+    std::string why;
+    EXPECT_FALSE(opt.IsValid(&why));
+    EXPECT_THROW(solve_rigid_contact(*wheel_, *rail_, opt), ContactGeometryError) << why;
+  };
+  RigidContactOptions opt;
+  opt.roll_window = std::nan("");  // the bracket widened for ever
+  refused(opt);
+  opt = {};
+  opt.step = 1e-12;  // 2.5e10 rows: the row count overflowed an int
+  refused(opt);
+  opt = {};
+  opt.max_shift = std::numeric_limits<double>::infinity();
+  refused(opt);
+  opt = {};
+  opt.scan_step = 0.0;
+  refused(opt);
+  EXPECT_TRUE(RigidContactOptions{}.IsValid(nullptr));
+  // A NaN window, with a guess far from the root, ends the search instead of widening the
+  // bracket without end.
+  EXPECT_FALSE(solve_rigid_contact_at(*wheel_, *rail_, 0.0, 0.1, std::nan("")).has_value());
 }
 
 }  // namespace
