@@ -8,6 +8,7 @@
 
 #include "input/catalog.hpp"
 #include "cli/failure.hpp"
+#include "cli/number_option.hpp"
 #include "cli/contact_command.hpp"
 #include "output/html_report.hpp"
 #include "mpi_evaluation.hpp"
@@ -37,8 +38,9 @@ int run(int argc, char** argv) {
       ->take_all();
   simulate->add_option("--out", sim.out, "output folder (default: a new folder under runs/)");
   simulate->add_option("--integrator", sim.integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
-  simulate->add_option("--dt", sim.dt, "RK4 step in seconds (rk4: throughout; rk4-thesis: the "
-                                       "off-flange step, on-flange a quarter of it)");
+  truckopt::add_number_option(simulate, "--dt", sim.dt, "RK4 step in seconds (rk4: throughout; rk4-thesis: the "
+                                       "off-flange step, on-flange a quarter of it)",
+                              "a time step in seconds");
   simulate->add_flag("--no-figures", sim.no_figures, "skip the gnuplot figures");
 
   truckopt::ContactArgs con;
@@ -47,16 +49,22 @@ int run(int argc, char** argv) {
   contact->add_option("--wheel", con.wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--rail", con.rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--preset", con.preset, "placement defaults: na-freight (default) or manchester");
-  contact->add_option("--gauge", con.gauge, "track gauge, m");
-  contact->add_option("--gauge-depth", con.gauge_depth, "depth below the top of rail where gauge is measured, m");
-  contact->add_option("--cant", con.cant, "rail cant, rad (1:40 = 0.025)");
-  contact->add_option("--back-to-back", con.back_to_back, "distance between flange backs, m");
-  contact->add_option("--tape-distance", con.tape_distance, "flange back to tape circle, m");
-  contact->add_option("--radius", con.radius, "nominal rolling radius at the tape circle, m");
+  truckopt::add_number_option(contact, "--gauge", con.gauge, "track gauge, m", "a track gauge in metres");
+  truckopt::add_number_option(contact, "--gauge-depth", con.gauge_depth,
+                              "depth below the top of rail where gauge is measured, m", "a depth in metres");
+  truckopt::add_number_option(contact, "--cant", con.cant, "rail cant, rad (1:40 = 0.025)", "a rail cant in radians, below 0.2");
+  truckopt::add_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, m",
+                              "a distance in metres");
+  truckopt::add_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, m",
+                              "a distance in metres");
+  truckopt::add_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, m",
+                              "a wheel radius in metres");
   contact->add_option("--rail-gauge-side", con.rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
-  contact->add_option("--wheel-flange-back", con.wheel_flange_back, "flange back in the wheel file's y, m (default: the profile's end beyond the flange)");
-  contact->add_option("--half-range", con.half_range, "table half range, m (default 0.025)");
-  contact->add_option("--step", con.step, "table step, m (default 5e-5)");
+  truckopt::add_number_option(contact, "--wheel-flange-back", con.wheel_flange_back,
+                              "flange back in the wheel file's y, m (default: the profile's end beyond the flange)",
+                              "a position in metres");
+  truckopt::add_number_option(contact, "--half-range", con.half_range, "table half range, m (default 0.025)", "a half range in metres");
+  truckopt::add_number_option(contact, "--step", con.step, "table step, m (default 5e-5)", "a table step in metres");
   contact->add_option("--out", con.out, "output folder (default: a new folder under runs/)");
   contact->add_flag("--no-figures", con.no_figures, "skip the gnuplot figures");
 
@@ -95,9 +103,11 @@ int run(int argc, char** argv) {
   synth->add_option("file", sy.file, "case YAML (default: the embedded baseline)");
   synth->add_option("--set", sy.overrides, "override a key of the case")->take_all();
   synth->add_option("--channels", sy.channels, "output channels, e.g. ws1_aoa truck1_warp")->required()->delimiter(',');
-  synth->add_option("--noise", sy.noise, "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)");
+  truckopt::add_number_option(synth, "--noise", sy.noise,
+                              "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)",
+                              "a fraction in [0, 1)");
   synth->add_option("--seed", sy.seed, "random seed (default 1)");
-  synth->add_option("--every", sy.every, "sample interval, s (default 0.01)");
+  truckopt::add_number_option(synth, "--every", sy.every, "sample interval, s (default 0.01)", "a sample interval in seconds");
   synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
   CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");

@@ -48,8 +48,19 @@ TEST(Main, AYamlKeyThatIsAMappingIsRefusedNotAborted) {
   expect_one_line_refusal("simulate " + path, path + ":1:1: key at the top level: expected a plain key, got a mapping");
 }
 
+TEST(Main, ANonFiniteNumericOptionNamesTheOptionValueAndWhatWasExpected) {
+  // CLI11 read inf, nan and 1e999 into the double and the run went on with them.
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --cant inf",
+                          "--cant 'inf': expected a rail cant in radians");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e999", "--step '1e999': expected a table step");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --gauge nan", "--gauge 'nan': expected a track gauge");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --half-range abc", "--half-range 'abc': expected");
+  expect_one_line_refusal("simulate --integrator rk4 --dt inf", "--dt 'inf': expected a time step in seconds");
+  expect_one_line_refusal("synth --channels ws1_aoa --every -inf", "--every '-inf': expected a sample interval");
+}
+
 TEST(Main, ACommandLineErrorIsOneLine) {
-  expect_one_line_refusal("simulate --dt abc", "--dt = abc");
+  expect_one_line_refusal("simulate --dt abc", "--dt 'abc': expected a time step in seconds");
 }
 
 }  // namespace
