@@ -154,12 +154,20 @@ std::string iterations_table(const ceres::Solver::Summary& summary) {
 // variance over every direction of the Jacobian (an unseen direction, singular value below
 // 1e-7 of the largest, counting as infinite), and Ceres's covariance (DENSE_SVD, so a
 // rank-deficient problem is reported, not a crash) scaled by the residual variance.
+// A Jacobian or residual that is not finite at the fit (a sigma so small that its residuals
+// overflow) gives no uncertainty at all: Eigen's and Ceres's SVDs of it crashed. It is
+// reported as unavailable, with the reason.
 struct Assessment {
   double residual_variance = 0.0;
   std::vector<double> full_variance;  // per parameter; infinite when unseen
   std::vector<double> covariance;     // n x n, scaled
   bool covariance_ok = false;
+  std::string unavailable;  // why there is no uncertainty at all; empty when there is
 };
+
+bool all_finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
 
 Assessment assess(Fit& f, std::vector<double>& theta, int m, int threads) {
   const std::size_t n = theta.size();
@@ -167,15 +175,21 @@ Assessment assess(Fit& f, std::vector<double>& theta, int m, int threads) {
   double cost = 0.0;
   std::vector<double> res;
   ceres::CRSMatrix crs;
-  f.problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &res, nullptr, &crs);
+  const bool evaluated = f.problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &res, nullptr, &crs);
   double ss = 0.0;
   for (double v : res) ss += v * v;
   const int dof = m - static_cast<int>(n);
   a.residual_variance = dof > 0 ? ss / dof : std::numeric_limits<double>::quiet_NaN();
+  a.full_variance.assign(n, std::numeric_limits<double>::infinity());
+  a.covariance.assign(n * n, std::numeric_limits<double>::quiet_NaN());
+  if (!evaluated || !all_finite(res) || !all_finite(crs.values) || !std::isfinite(a.residual_variance)) {
+    a.unavailable = "the residuals or their derivatives are not finite numbers at the fit (is a trace's sigma "
+                    "far smaller than its channel's values?)";
+    return a;
+  }
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
   for (int row = 0; row < crs.num_rows; ++row)
     for (int k = crs.rows[row]; k < crs.rows[row + 1]; ++k) J(row, crs.cols[k]) = crs.values[k];
-  a.full_variance.assign(n, std::numeric_limits<double>::infinity());
   if (J.cols() == static_cast<Eigen::Index>(n) && J.cols() > 0) {
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
     const Eigen::VectorXd sv = svd.singularValues();
@@ -196,7 +210,6 @@ Assessment assess(Fit& f, std::vector<double>& theta, int m, int threads) {
   co.num_threads = threads;
   ceres::Covariance covariance(co);
   const std::vector<std::pair<const double*, const double*>> blocks{{theta.data(), theta.data()}};
-  a.covariance.assign(n * n, std::numeric_limits<double>::quiet_NaN());
   a.covariance_ok = covariance.Compute(blocks, &f.problem) &&
                     covariance.GetCovarianceBlock(theta.data(), theta.data(), a.covariance.data());
   for (double& c : a.covariance) c *= a.residual_variance;  // Ceres assumes unit-variance residuals
@@ -223,6 +236,13 @@ CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
   const std::size_t n = space.size();
   if (start.size() != n) throw std::invalid_argument("calibrate: one starting value per parameter");
   if (targets.empty()) throw std::invalid_argument("calibrate: no reference traces");
+  for (const CalibrationTarget& t : targets) {  // a residual divides by its sigma
+    if (t.sigma.size() != t.channels.size())
+      throw std::invalid_argument("calibrate: " + t.scenario.name + ": one sigma per channel");
+    for (double s : t.sigma)
+      if (!(s > 0.0 && std::isfinite(s)))
+        throw std::invalid_argument("calibrate: " + t.scenario.name + ": a sigma is not a positive finite number");
+  }
   std::vector<double> theta(n), lower(n), upper(n);
   for (std::size_t i = 0; i < n; ++i) {
     const DesignVariable& v = space.variables()[i];
@@ -249,7 +269,10 @@ CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
   r.termination = last.message;
   r.residuals = m;
   r.residual_variance = a.residual_variance;
-  if (!a.covariance_ok) r.warnings.push_back("Ceres could not compute the covariance");
+  if (!a.unavailable.empty())
+    r.warnings.push_back("no covariance: " + a.unavailable);
+  else if (!a.covariance_ok)
+    r.warnings.push_back("Ceres could not compute the covariance (rank deficient at the fit)");
 
   const std::vector<double> fitted = values_of(space, theta.data());
   for (std::size_t i = 0; i < n; ++i) {
@@ -259,7 +282,10 @@ CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
     p.initial = std::clamp(start[i], v.lower, v.upper);
     p.fitted = fitted[i];
     p.log_scale = v.log_scale;
-    if (const auto why = undetermined(v, a.full_variance[i], o.undetermined_factor)) {
+    const std::optional<std::string> why = a.unavailable.empty()
+                                               ? undetermined(v, a.full_variance[i], o.undetermined_factor)
+                                               : "no uncertainty: " + a.unavailable;
+    if (why) {
       p.determined = false;
       p.why_undetermined = *why;
       r.warnings.push_back(v.name + ": undetermined by these traces: " + p.why_undetermined);

@@ -90,5 +90,42 @@ TEST(Calibration, RecoversTheWarpBreakoutAndReportsTheUnslippedWedgeUndetermined
   EXPECT_LT(r.final_cost, r.initial_cost);
 }
 
+// A short, cheap fit of one breakout whose traces carry a sigma of `sigma` on every channel.
+CalibrationResult fit_with_sigma(double sigma) {
+  testing::ThesisCase c = testing::coulomb_case();
+  c.simulation.integrator = IntegratorKind::bdf;
+  c.simulation.output_interval = 0.05;
+  CalibrationTarget t = noisy_target(c, 0.02, 7);
+  t.abscissa.resize(21);  // 0 to 1 s
+  t.values = simulated_channels(c.vehicle, t);
+  for (double& s : t.sigma) s = sigma;
+  const DesignSpace space({breakout("T_W0", "vehicle.secondary.warp_breakout", 1600, 25000, c.vehicle)});
+  CalibrationOptions o;
+  o.max_iterations = 2;
+  return calibrate(c.vehicle, space, {t}, {1.5 * space.variables()[0].baseline}, o);
+}
+
+TEST(Calibration, ATinySigmaGivesAnUnavailableCovarianceWithAReasonNotACrash) {
+  // 1e-300: the residuals overflow and Eigen's SVD of the non-finite Jacobian crashed.
+  const CalibrationResult r = fit_with_sigma(1e-300);
+  ASSERT_EQ(r.parameters.size(), 1u);
+  EXPECT_FALSE(r.parameters[0].determined);
+  EXPECT_FALSE(r.parameters[0].standard_error.has_value());
+  EXPECT_NE(r.parameters[0].why_undetermined.find("not finite"), std::string::npos) << r.parameters[0].why_undetermined;
+  bool said = false;
+  for (const std::string& w : r.warnings) said = said || w.find("no covariance") != std::string::npos;
+  EXPECT_TRUE(said);
+  // 1e-30: huge but finite residuals; whatever the fit says, its numbers are finite.
+  const CalibrationResult tiny = fit_with_sigma(1e-30);
+  ASSERT_EQ(tiny.parameters.size(), 1u);
+  if (tiny.parameters[0].standard_error) {
+    EXPECT_TRUE(std::isfinite(*tiny.parameters[0].standard_error));
+  }
+}
+
+TEST(Calibration, ASigmaThatIsNotAPositiveFiniteNumberIsRefused) {
+  for (double sigma : {0.0, -1.0, std::nan(""), HUGE_VAL}) EXPECT_THROW(fit_with_sigma(sigma), std::invalid_argument) << sigma;
+}
+
 }  // namespace
 }  // namespace truckopt
