@@ -96,7 +96,18 @@ double CurvingProblem::aggregate(const std::vector<ScenarioResult>& runs, Curvin
 }
 
 double CurvingProblem::critical_speed_of(const VehicleParams& p, Outcome& outcome) const {
-  const CriticalSpeed v = critical_speed(p, *s_->stability_table, s_->stability);
+  // Bounds inside each parameter's domain can still combine into a car the model refuses
+  // (a Coulomb breakout with a zero band, rail damping without rail stiffness): its runs
+  // fail as statuses, and its critical speed counts as zero instead of throwing out of
+  // the solver's callback.
+  CriticalSpeed v;
+  std::string why;
+  try {
+    if (!p.IsValid(&why)) throw std::invalid_argument("non-physical design: " + why);
+    v = critical_speed(p, *s_->stability_table, s_->stability);
+  } catch (const std::exception& e) {
+    v = CriticalSpeed{CriticalSpeed::Status::unstable_at_lowest_speed, 0.0, 0.0, e.what(), 0.0};
+  }
   const double vc = v.status == CriticalSpeed::Status::unstable_at_lowest_speed ? 0.0 : v.speed;
   outcome.critical_speed = CriticalSpeedOutcome{v.status, vc, v.frequency, v.mode};
   if (s_->target_speed > 0) outcome.critical_speed_margin = 1.0 - vc / s_->target_speed;

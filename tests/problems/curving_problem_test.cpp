@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "nlopt_solver.hpp"
+#include "safety.hpp"
 #include "support/parameters.hpp"
 #include "support/thesis_cars.hpp"
 
@@ -72,6 +73,36 @@ TEST(CurvingProblem, CriticalSpeedBecomesAConstraint) {
   EXPECT_EQ(outcome.critical_speed->mode, v.mode);
   EXPECT_EQ(outcome.critical_speed_margin, f[1]);
   EXPECT_NEAR(f[0], 1.0, 1e-12);  // the objective carries no penalty
+}
+
+TEST(CurvingProblem, ANonPhysicalCarFromBoundsInsideTheDomainsIsAFailedOutcomeNotAThrow) {
+  // Rail damping needs rail stiffness: the bounds are in the damping's domain (non-negative)
+  // and the rigid-rail baseline (no stiffness, no damping) runs, but at the upper bound the car is one
+  // the model refuses.
+  auto setup = radial_setup();
+  const VehicleParameter& damping = testing::parameter_at("vehicle.wheel_rail.rail_lateral_damping");
+  testing::parameter_at("vehicle.wheel_rail.rail_lateral_stiffness").set(setup->base, 0.0);  // rigid rails
+  damping.set(setup->base, 0.0);
+  setup->space = DesignSpace({DesignVariable{"c_R", "vehicle.wheel_rail.rail_lateral_damping", 0.0, 1e5, false,
+                                             damping.get(setup->base), &damping}});
+  setup->target_speed = 30.0;
+  setup->stability.v_low = 10.0;
+  setup->stability.v_high = 60.0;
+  for (bool constrained : {false, true}) {
+    SCOPED_TRACE(constrained);
+    const auto problem = make_curving_problem(setup, constrained);
+    Outcome outcome;
+    std::vector<double> f;
+    ASSERT_NO_THROW(f = problem->fitness({1.0}, outcome));  // threw std::invalid_argument
+    ASSERT_FALSE(f.empty());
+    EXPECT_EQ(f[0], setup->failure_value + (constrained ? 0.0 : setup->speed_penalty_weight *
+                                                                    critical_speed_penalty(0.0, 30.0)));
+    ASSERT_EQ(outcome.scenarios.size(), 1u);
+    EXPECT_NE(outcome.scenarios[0].status, RunStatus::ok);
+    ASSERT_TRUE(outcome.critical_speed.has_value());
+    EXPECT_EQ(outcome.critical_speed->speed, 0.0);
+    EXPECT_NE(outcome.critical_speed->mode.find("non-physical"), std::string::npos);
+  }
 }
 
 TEST(CurvingProblem, SustainedLOverVBecomesAConstraint) {
