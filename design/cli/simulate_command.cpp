@@ -42,8 +42,7 @@ int run_simulate(const SimulateArgs& args) {
       throw ConfigError(source + ": key 'vehicle.wheel_rail.rail_lateral_damping': zero "
                         "(quasi-static rails) needs run.integrator rk4 or rk4-thesis");
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << user_message(e) << "\n";
-    return 2;
+    return report_failure(e);  // exit 2
   }
 
   try {

@@ -76,8 +76,7 @@ int run_stability(const StabilityArgs& a) {
     if (a.method != "linear" && a.method != "nonlinear" && a.method != "both")
       throw ConfigError("--method '" + a.method + "': expected linear, nonlinear or both");
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << user_message(e) << "\n";
-    return 2;
+    return report_failure(e);  // exit 2
   }
   try {
     using nlohmann::json;

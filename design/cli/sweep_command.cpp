@@ -364,8 +364,7 @@ int run_sweep(const StudyArgs& args) {
     s = read_sweep(args.study, args.overrides);
     cases = point_cases(s);
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << user_message(e) << "\n";
-    return 2;
+    return report_failure(e);  // exit 2
   } catch (const std::exception& e) {  // a case's contact table from a bad profile file
     std::cerr << "truckopt: " << args.study << ": " << user_message(e) << "\n";
     return 2;

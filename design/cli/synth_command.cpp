@@ -40,8 +40,7 @@ int run_synth(const SynthArgs& a) {
                                     a.every, c.simulation.duration / a.every, kMaxOutputSamples));
     seed = static_cast<std::uint32_t>(parse_whole_number("--seed", a.seed, 0, kMaxSeed));
   } catch (const ConfigError& e) {
-    std::cerr << "truckopt: " << user_message(e) << "\n";
-    return 2;
+    return report_failure(e);  // exit 2
   }
   try {
     const FreightCar car = c.make_car();
