@@ -248,26 +248,25 @@ Profile sampled_wheel(const NewWheelProfile& w, double scale, double dy) {
                          scale * w.y_min() + dy, scale * w.y_max() + dy, scale * 1e-3, "sampled wheel");
 }
 
-TEST_F(RigidContact, AWheelInMillimetresReadAsMetresIsAGeometryErrorNotACrash) {
-  const Profile wheel = sampled_wheel(*wheel_, 1000.0, 0.0);
+template <class Rail>
+void expect_geometry_error(const Profile& wheel, const Rail& rail, const std::string& what) {
   try {
-    solve_rigid_contact(wheel, *rail_, RigidContactOptions{});
-    FAIL() << "a 130 m wide wheel gave a table";
+    solve_rigid_contact(wheel, rail, RigidContactOptions{});
+    FAIL() << "a table, where '" << what << "' was expected";
   } catch (const ContactGeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("length unit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
   }
+}
+
+TEST_F(RigidContact, AWheelInMillimetresReadAsMetresIsAGeometryErrorNotACrash) {
+  expect_geometry_error(sampled_wheel(*wheel_, 1000.0, 0.0), *rail_, "length unit");
 }
 
 TEST_F(RigidContact, AWheelThatNeverMeetsTheRailIsAGeometryErrorNotACrash) {
   // Right size, placed half a metre outboard: no contact at the centred position.
   const Profile wheel = sampled_wheel(*wheel_, 1.0, 0.5);
   EXPECT_FALSE(solve_rigid_contact_at(wheel, *rail_, 0.0).has_value());
-  try {
-    solve_rigid_contact(wheel, *rail_, RigidContactOptions{});
-    FAIL() << "a wheel beside the rail gave a table";
-  } catch (const ContactGeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("touches neither rail"), std::string::npos) << e.what();
-  }
+  expect_geometry_error(wheel, *rail_, "touches neither rail");
 }
 
 TEST_F(RigidContact, OptionsThatAskForEndlessWorkAreRefused) {
