@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/Dense>
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
+#include <glog/logging.h>
 
 namespace truckopt {
 
@@ -228,11 +230,23 @@ std::optional<std::string> undetermined(const DesignVariable& v, double full_var
   return std::nullopt;
 }
 
+// Ceres logs through glog: uninitialised, glog prints a banner, and a rank-deficient
+// covariance warns on stderr in several lines. Everything it would say, the calibration
+// reports itself (the summary, the undetermined parameters), so only fatal errors remain.
+void quiet_ceres_logging() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("truckopt");
+    FLAGS_minloglevel = google::GLOG_FATAL;
+  });
+}
+
 }  // namespace
 
 CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
                             const std::vector<CalibrationTarget>& targets, const std::vector<double>& start,
                             const CalibrationOptions& o) {
+  quiet_ceres_logging();
   const std::size_t n = space.size();
   if (start.size() != n) throw std::invalid_argument("calibrate: one starting value per parameter");
   if (targets.empty()) throw std::invalid_argument("calibrate: no reference traces");

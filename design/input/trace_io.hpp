@@ -29,6 +29,10 @@ struct ReferenceTrace {
 };
 
 inline constexpr std::size_t kMinimumTraceRows = 10;
+// The smallest sigma a channel may have, in its SI unit (1 nm, 1 nrad, 1 nN, 1 nm/s^2):
+// finer than any instrument on a vehicle resolves, and a smaller one divides the residuals
+// past what the covariance's Jacobian can hold (1e-300 overflowed it).
+inline constexpr double kMinimumSigma = 1e-9;
 
 // The dimension of a channel's SI unit ("m", "N", "m/s^2", "rad" or "").
 Dimension channel_dimension(const std::string& unit);

@@ -49,9 +49,11 @@ TEST(TraceIo, RefusesUnusableFilesNamingLineAndColumn) {
       {"40,0.5,5\n", "40,nan,5\n", "bad.csv:8:2:", "number"},
       {"50,0.6,6\n", "50,0.6,six\n", "bad.csv:9:3:", "expected a number"},
       {"60,0.7,7\n", "60,0.7\n", "bad.csv:10:3:", "expected 3 columns"},
-      {"sigma,0.02,0.5\n", "sigma,0.02,-1\n", "bad.csv:3:3:", "positive"},
+      {"sigma,0.02,0.5\n", "sigma,0.02,-1\n", "bad.csv:3:3:", "a finite number of at least 1e-09 (SI)"},
       // 1e308 kN is 1e311 N: a finite cell whose unit overflows it to an infinite sigma.
-      {"sigma,0.02,0.5\n", "sigma,0.02,1e308\n", "bad.csv:3:3:", "positive finite"},
+      {"sigma,0.02,0.5\n", "sigma,0.02,1e308\n", "bad.csv:3:3:", "a finite number of at least 1e-09"},
+      // Below any instrument's resolution: its residuals overflowed the covariance.
+      {"sigma,0.02,0.5\n", "sigma,0.02,1e-300\n", "bad.csv:3:3:", "at least 1e-09 (SI), got '1e-300'"},
       {"ws1_flange_force_left [kN]", "ws1_aoa [rad]", "bad.csv:2:3:", "twice"},
   };
   for (const BadTrace& c : cases) {
