@@ -1,4 +1,5 @@
 // truckopt: the command people run.
+#include <algorithm>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -7,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "input/catalog.hpp"
+#include "input/key_suggestion.hpp"
 #include "cli/failure.hpp"
 #include "cli/number_option.hpp"
 #include "cli/contact_command.hpp"
@@ -49,22 +51,24 @@ int run(int argc, char** argv) {
   contact->add_option("--wheel", con.wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--rail", con.rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--preset", con.preset, "placement defaults: na-freight (default) or manchester");
-  truckopt::add_number_option(contact, "--gauge", con.gauge, "track gauge, m", "a track gauge in metres");
-  truckopt::add_number_option(contact, "--gauge-depth", con.gauge_depth,
-                              "depth below the top of rail where gauge is measured, m", "a depth in metres");
-  truckopt::add_number_option(contact, "--cant", con.cant, "rail cant, rad (1:40 = 0.025)", "a rail cant in radians, below 0.2");
-  truckopt::add_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, m",
-                              "a distance in metres");
-  truckopt::add_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, m",
-                              "a distance in metres");
-  truckopt::add_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, m",
-                              "a wheel radius in metres");
+  truckopt::add_case_number_option(contact, "--gauge", con.gauge, "track gauge, m", "contact.placement", "track_gauge");
+  truckopt::add_case_number_option(contact, "--gauge-depth", con.gauge_depth,
+                                   "depth below the top of rail where gauge is measured, m", "contact.placement",
+                                   "gauge_depth");
+  truckopt::add_case_number_option(contact, "--cant", con.cant, "rail cant, rad (1:40 = 0.025)", "contact.placement", "rail_cant");
+  truckopt::add_case_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, m",
+                                   "contact.placement", "back_to_back");
+  truckopt::add_case_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, m",
+                                   "contact.placement", "tape_circle_distance");
+  truckopt::add_case_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, m",
+                                   "contact.placement", "nominal_rolling_radius");
   contact->add_option("--rail-gauge-side", con.rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
   truckopt::add_number_option(contact, "--wheel-flange-back", con.wheel_flange_back,
                               "flange back in the wheel file's y, m (default: the profile's end beyond the flange)",
                               "a position in metres");
-  truckopt::add_number_option(contact, "--half-range", con.half_range, "table half range, m (default 0.025)", "a half range in metres");
-  truckopt::add_number_option(contact, "--step", con.step, "table step, m (default 5e-5)", "a table step in metres");
+  truckopt::add_case_number_option(contact, "--half-range", con.half_range, "table half range, m (default 0.025)", "contact.grid",
+                                   "table_half_range");
+  truckopt::add_case_number_option(contact, "--step", con.step, "table step, m (default 5e-5)", "contact.grid", "table_step");
   contact->add_option("--out", con.out, "output folder (default: a new folder under runs/)");
   contact->add_flag("--no-figures", con.no_figures, "skip the gnuplot figures");
 
@@ -122,6 +126,16 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A word that is no command: CLI11 says only that a command is required.
+    std::vector<std::string> commands;
+    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+    if (argc > 1 && argv[1][0] != '-' && std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+      std::string list;
+      for (const std::string& c : commands) list += (list.empty() ? "" : ", ") + c;
+      std::cerr << "truckopt: '" << argv[1] << "' is not a command" << truckopt::did_you_mean(argv[1], commands)
+                << " (expected one of " << list << ")\n";
+      return 2;
+    }
     // One line naming the option, as every other input error.
     std::cerr << "truckopt: " << e.what() << "\n";
     return 2;

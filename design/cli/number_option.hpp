@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "input/case_schema.hpp"
 #include "input/config_error.hpp"
 
 namespace truckopt {
@@ -33,6 +34,28 @@ CLI::Option* add_number_option(CLI::App* app, const std::string& name, Target& t
                                const std::string& expected) {
   return app->add_option_function<std::string>(
       name, [&target, name, expected](const std::string& text) { target = parse_finite_number(name, text, expected); },
+      help);
+}
+
+// The same for an option that stands for a case key (`group`.`key` of case_schema.hpp,
+// e.g. contact.placement rail_cant for --cant): its value is checked against the key's
+// plausible range, as the case file's would be.
+template <class Target>
+CLI::Option* add_case_number_option(CLI::App* app, const std::string& name, Target& target, const std::string& help,
+                                    const std::string& group, const std::string& key) {
+  const CaseKey* k = nullptr;
+  for (const CaseKey& c : case_keys())
+    if (c.group == group && c.key == key) k = &c;
+  if (!k) throw std::logic_error("broken invariant: no case key " + group + " " + key);
+  return app->add_option_function<std::string>(
+      name,
+      [&target, name, k](const std::string& text) {
+        const double x = parse_finite_number(name, text, "a number in SI (" + k->domain.describe_plausible(k->dimension) + ")");
+        if (!k->domain.is_plausible(x))
+          throw ConfigError(name + " '" + text + "': " + k->domain.requirement(x, k->dimension) + " (as " +
+                            k->group + "." + k->key + " in a case)");
+        target = x;
+      },
       help);
 }
 

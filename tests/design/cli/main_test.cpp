@@ -51,12 +51,25 @@ TEST(Main, AYamlKeyThatIsAMappingIsRefusedNotAborted) {
 TEST(Main, ANonFiniteNumericOptionNamesTheOptionValueAndWhatWasExpected) {
   // CLI11 read inf, nan and 1e999 into the double and the run went on with them.
   expect_one_line_refusal("contact --wheel w.prw --rail r.prr --cant inf",
-                          "--cant 'inf': expected a rail cant in radians");
-  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e999", "--step '1e999': expected a table step");
-  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --gauge nan", "--gauge 'nan': expected a track gauge");
+                          "--cant 'inf': expected a number in SI (from -0.1 to 0.1)");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e999", "--step '1e999': expected a number in SI");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --gauge nan", "--gauge 'nan': expected a number in SI");
   expect_one_line_refusal("contact --wheel w.prw --rail r.prr --half-range abc", "--half-range 'abc': expected");
   expect_one_line_refusal("simulate --integrator rk4 --dt inf", "--dt 'inf': expected a time step in seconds");
   expect_one_line_refusal("synth --channels ws1_aoa --every -inf", "--every '-inf': expected a sample interval");
+}
+
+// A finite value a case file would refuse is refused from the option that stands for it.
+TEST(Main, AContactOptionIsCheckedAgainstItsCaseKeysPlausibleRange) {
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --cant 1e308",
+                          "--cant '1e308': must be from -0.1 to 0.1 (as contact.placement.rail_cant in a case)");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e-300",
+                          "--step '1e-300': must be from 1e-06 to 0.002 m (as contact.grid.table_step in a case)");
+}
+
+TEST(Main, AWordThatIsNoCommandIsNamedWithTheClosestCommand) {
+  // CLI11 said only "A subcommand is required".
+  expect_one_line_refusal("simulat", "'simulat' is not a command (did you mean 'simulate'?) (expected one of simulate,");
 }
 
 TEST(Main, ACommandLineErrorIsOneLine) {
