@@ -402,7 +402,9 @@ done
 hostile meaningless "--set friction_coefficient=1e308" 2 friction_coefficient simulate "$w/base.yaml" \
   --set vehicle.wheel_rail.friction_coefficient=1e308 --no-figures
 edit_case nul-unit 's/^\(    mass:\) "76.6 slug"/\1 "76.6\x00 slug"/'
-hostile meaningless "NUL byte before the unit (quoted)" 2 "nul-unit.yaml&wheelset.mass" simulate "$w/nul-unit.yaml" --no-figures
+# A NUL is refused in the raw text, before YAML is parsed: the message gives file, line and
+# column (the key is not known yet).
+hostile meaningless "NUL byte before the unit (quoted)" 2 "nul-unit.yaml" simulate "$w/nul-unit.yaml" --no-figures
 edit_case nul-bare 's/^\(    mass:\) "76.6 slug"/\1 76.6\x00slug/'
 hostile meaningless "NUL byte in a plain value" 2 "nul-bare.yaml" simulate "$w/nul-bare.yaml" --no-figures
 edit_case unitless-mass 's/^\(    mass:\) "76.6 slug"/\1 76.6/'
@@ -503,17 +505,21 @@ study mass-pareto par 's/^  - {name: k_S,.*$/  - {name: m_B, path: vehicle.truck
 hostile crash "pareto: bolster mass bounds from -100 kg" 2 mass-pareto.yaml pareto "$w/mass-pareto.yaml" --no-figures
 study cal-neg cal 's/lower: "150 lbf\*ft"/lower: "-150 lbf*ft"/'
 hostile crash "calibrate: breakout bounds from -150 lbf*ft" 2 cal-neg.yaml calibrate "$w/cal-neg.yaml" --no-figures
-# A tiny sigma: 1e-300 (its square is zero in double) is a meaningless value, refused; a
-# small but representable one must not crash the covariance: the fit ends (0), reporting
-# what it could not determine, or fails as a run (1), never a signal.
+# A tiny sigma: below 1e-9 in SI (finer than any instrument resolves, kMinimumSigma in
+# design/input/trace_io.hpp) is a meaningless value, refused; a small one above it must not
+# crash the covariance: the fit ends (0), reporting what it could not determine, or fails
+# as a run (1), never a signal.
 sigma_row() { awk -F, -v OFS=, -v s="$1" '$1 == "sigma" { for (i = 2; i <= NF; i++) $i = s } { print }' "$w/traces.csv"; }
 sigma_row 1e-300 > "$w/traces-sigma-1e-300.csv"
 sigma_row 1e-15 > "$w/traces-sigma-1e-15.csv"
+sigma_row 1e-8 > "$w/traces-sigma-1e-8.csv"
 study sigma-1e-300 cal 's/trace: traces.csv/trace: traces-sigma-1e-300.csv/'
 hostile crash "calibrate: trace sigma 1e-300" 2 "traces-sigma-1e-300.csv|sigma-1e-300.yaml&sigma" calibrate "$w/sigma-1e-300.yaml" --no-figures
 study sigma-1e-15 cal 's/trace: traces.csv/trace: traces-sigma-1e-15.csv/'
-hostile crash "calibrate: trace sigma 1e-15 (no crash)" "0|1" "sigma-1e-15.yaml|traces-sigma-1e-15.csv|covariance" \
-  calibrate "$w/sigma-1e-15.yaml" --no-figures
+hostile crash "calibrate: trace sigma 1e-15" 2 "traces-sigma-1e-15.csv&sigma" calibrate "$w/sigma-1e-15.yaml" --no-figures
+study sigma-1e-8 cal 's/trace: traces.csv/trace: traces-sigma-1e-8.csv/'
+hostile crash "calibrate: trace sigma 1e-8 (no crash)" "0|1" "sigma-1e-8.yaml|traces-sigma-1e-8.csv|covariance" \
+  calibrate "$w/sigma-1e-8.yaml" --no-figures
 study sigma-key cal 's/^\(    trace: traces.csv\)$/\1\n    sigma: {ws1_aoa: "1e-300 rad", truck1_yaw: "1e-300 rad"}/'
 hostile crash "calibrate: study sigma 1e-300 rad" 2 "sigma-key.yaml&sigma" calibrate "$w/sigma-key.yaml" --no-figures
 
