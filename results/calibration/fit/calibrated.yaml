@@ -37,10 +37,10 @@ vehicle:
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4079.0192211938775
-    vertical_breakout: 15596.400920057367
-    warp_breakout: 6356.1920978597436
-    centreplate_breakout: 817.31462995063032
+    lateral_breakout: 65282.100425563127
+    vertical_breakout: 15542.93752017997
+    warp_breakout: 6356.640056234387
+    centreplate_breakout: 817.9152365196345
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -24,9 +24,9 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459562.106
+    longitudinal_stiffness: 1459404.28
     longitudinal_damping: 0
-    lateral_stiffness: 183794797.9
+    lateral_stiffness: 151141245.6
     lateral_damping: 0
   interaxle:
     shear_stiffness: 145172988.7

@@ -24,12 +24,12 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459491.146
+    longitudinal_stiffness: 1459651.37
     longitudinal_damping: 0
-    lateral_stiffness: 204152211.5
+    lateral_stiffness: 131548328.5
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 4653771.196
+    shear_stiffness: 3319053.167
     bending_stiffness: 13559.3887
   secondary:
     type: viscous

@@ -24,9 +24,9 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459562.1058990397
+    longitudinal_stiffness: 1459404.279541173
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 183794797.93666917
+    lateral_stiffness: 151141245.62596989
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
     shear_stiffness: 145172988.65015289

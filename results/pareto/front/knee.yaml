@@ -24,12 +24,12 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459491.1462381424
+    longitudinal_stiffness: 1459651.3698224642
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 204152211.46424967
+    lateral_stiffness: 131548328.54886714
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 4653771.1964455983
+    shear_stiffness: 3319053.1671006945
     bending_stiffness: 13559.388704703239
   secondary:
     type: viscous

@@ -26,11 +26,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 2623651.191
+    lateral_stiffness: 4135468.438
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1460151.596
-    bending_stiffness: 43181.0266
+    shear_stiffness: 1459390.294
+    bending_stiffness: 32467.22726
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705

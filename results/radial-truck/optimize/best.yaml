@@ -26,11 +26,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 2623651.191368252
+    lateral_stiffness: 4135468.4375827219
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460151.5961540279
-    bending_stiffness: 43181.02659841776
+    shear_stiffness: 1459390.2937206363
+    bending_stiffness: 32467.227261338598
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
