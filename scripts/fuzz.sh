@@ -34,10 +34,33 @@ if [ -d "$shared" ]; then
     done
   done
 fi
-run case_yaml design/catalog/*.yaml tests/data/bad/case-*.yaml
-run contact fuzz/seeds/contact/* $(find "$pairs" -type f)
-run study design/studies/*.yaml tests/data/pareto_small.yaml tests/data/bad/optimize-*.yaml \
-  tests/data/bad/pareto-*.yaml tests/data/bad/study-*.yaml
-run trace tests/data/bad/trace-*.csv
-run profile tests/data/bad/profile-*.prw
+seeds() {  # the harness, then its seed files
+  case $1 in
+    case_yaml) echo case_yaml design/catalog/*.yaml tests/data/bad/case-*.yaml ;;
+    contact) echo contact fuzz/seeds/contact/* $(find "$pairs" -type f) ;;
+    study) echo study design/studies/*.yaml tests/data/pareto_small.yaml tests/data/bad/optimize-*.yaml \
+      tests/data/bad/pareto-*.yaml tests/data/bad/study-*.yaml ;;
+    trace) echo trace tests/data/bad/trace-*.csv ;;
+    profile) echo profile tests/data/bad/profile-*.prw ;;
+  esac
+}
+# Two harnesses at a time, one a core: each still runs its FUZZ_SECONDS, in half the wall
+# time (CI's whole run must stay under 30 minutes on two cores).
+together() {
+  local name pids=() rc=0
+  for name in "$@"; do
+    # shellcheck disable=SC2046  # seed names are plain paths
+    run $(seeds "$name") > "build-fuzz/$name.log" 2>&1 &
+    pids+=($!)
+  done
+  for name in "$@"; do
+    wait "${pids[0]}" || rc=1
+    pids=("${pids[@]:1}")
+    cat "build-fuzz/$name.log" >&2
+  done
+  return $rc
+}
+together contact study  # the slowest first: every input builds contact tables
+together case_yaml trace
+together profile
 echo "fuzzers: nothing found in $seconds s each" >&2
