@@ -102,7 +102,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
       t.channels.push_back(find_channel(trace.channels[k]));
       const Dimension d = channel_dimension(t.channels.back()->unit);
       double sigma = trace.sigma[k].value_or(rms(trace.values[k]));
-      if (sigmas && sigmas->has(trace.channels[k])) sigma = sigmas->quantity(trace.channels[k], d, Bound::positive.plausible(kMinimumSigma, HUGE_VAL));
+      if (sigmas && sigmas->has(trace.channels[k])) sigma = sigmas->quantity(trace.channels[k], d, kSigmaDomain);
       if (!(sigma > 0)) sc.fail("trace", sc.raw("trace"), "channel '" + trace.channels[k] + "' is zero throughout: give its sigma");
       t.sigma.push_back(sigma);
     }

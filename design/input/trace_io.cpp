@@ -116,7 +116,7 @@ ReferenceTrace parse_trace(const std::string& text, const std::string& source) {
       if (!t.abscissa.empty()) fail(source, line_no, 1, "the sigma row must come before the data");
       for (std::size_t c = 1; c < cells.size(); ++c) {
         const double s = number(cells[c], source, line_no, c + 1, t.channels[c - 1]) * factor[c];
-        if (!(s >= kMinimumSigma && std::isfinite(s)))  // finite cells can overflow by their unit's factor
+        if (!(kSigmaDomain.is_plausible(s) && std::isfinite(s)))  // finite cells can overflow by their unit's factor
           fail(source, line_no, c + 1,
                fmt::format("'{}': sigma must be a finite number of at least {:g} (SI), got '{}'", t.channels[c - 1],
                            kMinimumSigma, trim(cells[c])));

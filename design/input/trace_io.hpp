@@ -12,6 +12,7 @@
 #pragma once
 
 #include <optional>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ inline constexpr std::size_t kMinimumTraceRows = 10;
 // finer than any instrument on a vehicle resolves, and a smaller one divides the residuals
 // past what the covariance's Jacobian can hold (1e-300 overflowed it).
 inline constexpr double kMinimumSigma = 1e-9;
+inline constexpr Domain kSigmaDomain = Domain::positive.plausible(kMinimumSigma, HUGE_VAL);
 
 // The dimension of a channel's SI unit ("m", "N", "m/s^2", "rad" or "").
 Dimension channel_dimension(const std::string& unit);

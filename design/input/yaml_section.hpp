@@ -122,8 +122,7 @@ class Section {
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (std::find(known.begin(), known.end(), k) == known.end())
-        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known),
-                          full(k), "unknown key");
+        unknown(kv.first, known);
     }
     asked_.insert(known.begin(), known.end());
   }
@@ -147,9 +146,16 @@ class Section {
         std::vector<std::string> known;
         for (const std::string& u : asked)
           if (!present.count(u)) known.push_back(u);
-        throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known));
+        unknown(kv.first, known);
       }
     }
+  }
+
+  // The one refusal of a key the section does not read, with the nearest of `known`.
+  [[noreturn]] void unknown(const YAML::Node& key_node, const std::vector<std::string>& known) const {
+    const std::string k = key_node.as<std::string>();
+    throw ConfigError(where(source_, key_node) + ": key '" + full(k) + "': unknown key" + did_you_mean(k, known),
+                      full(k), "unknown key");
   }
 
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -164,8 +170,7 @@ class Section {
       for (const auto& kv : node_) {
         const std::string k = kv.first.as<std::string>();
         if (!used_.count(k) && !closest_key(k, {key}, 2).empty())
-          throw ConfigError(where(source_, kv.first) + ": key '" + full(k) + "': unknown key (did you mean '" +
-                            key + "'?)");
+          unknown(kv.first, {key});
       }
       missing(key, "");
     }

@@ -53,7 +53,7 @@ void claim(const fs::path& folder, const std::string& command, FolderUse use) {
                       left.front().filename().string() +
                       "); give a new or empty folder, or one of an earlier truckopt run");
   for (const fs::path& f : left)
-    if (fs::is_regular_file(fs::symlink_status(f)) || fs::is_symlink(fs::symlink_status(f))) fs::remove(f);
+    if (!fs::is_directory(fs::symlink_status(f))) fs::remove(f);  // truckopt writes no folders
   std::ofstream(folder / kRunMarkerFile) << command << "\n";
 }
 
