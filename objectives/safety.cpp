@@ -8,10 +8,10 @@
 namespace truckopt {
 
 void SustainedLOverV::add(const Observation& o) {
-  if (!started_) start_ = o.time, started_ = true;
+  if (!start_) start_ = o.time;
   // Round-off of a grid's times must not drop the window's first sample.
   const double slack = 1e-9 * std::max(1.0, o.time);
-  const bool whole_window = o.time - start_ >= window_ - slack;
+  const bool whole_window = o.time - *start_ >= window_ - slack;
   for (int i = 0; i < kWheelsetCount; ++i)
     for (int side = 0; side < 2; ++side) {
       const double lv = side == 0 ? o.wheelset[i].left.l_over_v : o.wheelset[i].right.l_over_v;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "analysis/observation.hpp"
@@ -33,8 +34,7 @@ class SustainedLOverV {
     double time, l_over_v;
   };
   double window_;
-  double start_ = 0.0;
-  bool started_ = false;
+  std::optional<double> start_;  // time of the first observation
   std::array<std::deque<Point>, 2 * kWheelsetCount> queues_;  // left, right of each wheelset
   std::array<double, 2 * kWheelsetCount> worst_{};
   bool any_window_ = false;
