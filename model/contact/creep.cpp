@@ -27,9 +27,17 @@ CreepForce kalker_linear(const CreepCoefficients& c, const Creepage& xi) {
 
 double saturation_coefficient(double f_linear, double mu_normal) {
   if (!(mu_normal > 0.0)) return 0.0;  // no adhesion available: no creep force
-  const double x = f_linear / mu_normal;
-  if (x >= 3.0) return 1.0 / x;
-  // (x - x^2/3 + x^3/27)/x, written to stay exact as x -> 0.
+  double slope;
+  return saturation_of_ratio(f_linear / mu_normal, slope);
+}
+
+double saturation_of_ratio(double x, double& slope) {
+  // (x - x^2/3 + x^3/27)/x below 3, written to stay exact as x -> 0.
+  if (x >= 3.0) {
+    slope = -1.0 / (x * x);
+    return 1.0 / x;
+  }
+  slope = -1.0 / 3.0 + 2.0 * x / 27.0;
   return 1.0 - x / 3.0 + x * x / 27.0;
 }
 

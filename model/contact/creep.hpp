@@ -39,6 +39,9 @@ CreepForce kalker_linear(const CreepCoefficients& c, const Creepage& xi);
 // x = F/(mu N) below 3 mu N, and mu N / F above. Continuous with its slope at 3 mu N.
 double saturation_coefficient(double f_linear, double mu_normal);
 
+// The same law in x = F/(mu N) directly, with d epsilon / d x (for analytic Jacobians).
+double saturation_of_ratio(double x, double& slope);
+
 // Saturated creep forces and spin moment (eqs. 2.9-2.11) at normal load N.
 CreepForce saturated_creep(const CreepCoefficients& nominal, double nominal_load,
                            double friction_coefficient, double normal_load,

@@ -77,8 +77,9 @@ void WheelRailSide::build() {
             const bool known = std::any_of(row.seed.begin(), row.seed.begin() + row.count, [&](const Seed& s) {
               return std::abs(s.wheel_y - p.wheel_y) < 2.0 * options_.table_step;
             });
+            const double shift = options_.table_step * (j + dj - half);
             if (!known && row.count < static_cast<int>(row.seed.size()))
-              row.seed[row.count++] = {p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk)};
+              row.seed[row.count++] = {p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk), shift, p.per_shift, p.per_roll};
           }
     }
 }
@@ -98,7 +99,9 @@ bool WheelRailSide::refine(double shift, double c, double s, double lo, double h
     const double step = -dg / d2g;
     y_w += std::clamp(step, -1e-3, 1e-3);
     if (!(y_w > lo && y_w < hi)) return false;
-    if (std::abs(step) < 1e-11) return true;
+    // Newton's error after a step of 1e-8 m is of order 1e-16 m times g'''/g'', a few
+    // 1e-13 m on curvature radii down to a millimetre.
+    if (std::abs(step) < 1e-8) return true;
   }
   return false;
 }
@@ -120,6 +123,14 @@ bool WheelRailSide::describe(double shift, double roll, double y_w, PatchGeometr
   p.angle = std::atan(r.dz);
   p.rail_slope = r.dz;
   p.wheel_angle = p.angle - roll;
+  // How the minimum moves: implicit differentiation of dg/dy_w = 0, with
+  // dg/dy_w = sin(phi) - R' cos(phi) - z'(y) (cos(phi) + R' sin(phi)).
+  const double dy = c + w.dz * s, dy_roll = -y_w * s + w.z * c;  // d y / d y_w, d y / d phi
+  const double g_yy = -w.d2z * c - r.d2z * dy * dy - r.dz * w.d2z * s;
+  if (g_yy > 0.0) {
+    p.per_shift = r.d2z * dy / g_yy;
+    p.per_roll = -((c + w.dz * s) - r.d2z * dy_roll * dy - r.dz * (-s + w.dz * c)) / g_yy;
+  }
   // Principal relative curvatures: along the rolling direction the wheel's normal
   // curvature cos(delta)/R (Meusnier) against the straight rail; across it the convexity of
   // both profiles (the wheel's R'' > 0 in a throat is concave).
@@ -202,19 +213,24 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
   for (int k = 0; k < row.count; ++k) {
     const Seed& seed = row.seed[k];
     if (estimate(seed) > lowest + options_.gap_window) continue;
+    // The seed carried to this shift and roll (at most `reach`: near a minimum's end its
+    // rates grow without bound).
+    const double moved = std::clamp(seed.per_shift * (shift - seed.shift) + seed.per_roll * (roll - seed.roll),
+                                    -reach, reach);
+    const double start = seed.wheel_y + moved;
     bool followed = false;
-    for (int m = 0; m < paths; ++m) followed = followed || (seed.wheel_y > path_lo[m] && seed.wheel_y < path_hi[m]);
+    for (int m = 0; m < paths; ++m) followed = followed || (start > path_lo[m] && start < path_hi[m]);
     if (followed) continue;
-    double y_w = seed.wheel_y;
-    if (!refine(shift, c, s, seed.wheel_y - reach, seed.wheel_y + reach, y_w)) {
+    double y_w = start;
+    if (!refine(shift, c, s, start - reach, start + reach, y_w)) {
       // Most often a seed whose minimum does not exist at this roll and shift; kept for
       // the local search if it could be within a penetration of the lowest.
-      if (estimate(seed) < lowest + kLoadableGap) lost[lost_count++] = seed.wheel_y;
+      if (estimate(seed) < lowest + kLoadableGap) lost[lost_count++] = start;
       continue;
     }
     constexpr double kPathMargin = 0.3e-3;  // m
-    path_lo[paths] = std::min(seed.wheel_y, y_w) - kPathMargin;
-    path_hi[paths++] = std::max(seed.wheel_y, y_w) + kPathMargin;
+    path_lo[paths] = std::min(start, y_w) - kPathMargin;
+    path_hi[paths++] = std::max(start, y_w) + kPathMargin;
     if (has_patch_at(out, y_w)) continue;
     PatchGeometry p;
     if (describe(shift, roll, y_w, p)) keep_lowest(out, p);

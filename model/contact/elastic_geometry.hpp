@@ -13,7 +13,8 @@
 // negative where the bodies overlap; lowering the axle to height zeta adds zeta. Its local
 // minima in y_w are the patches. When the case is read, a table of the minima is made on a
 // grid of Y (0.1 mm) and roll (5 mrad, +-20 mrad); in the derivative the minima of the four
-// nodes around (Y, phi) seed Newton's method on dg/dy_w = 0 at the actual Y and roll, so the patch positions are
+// nodes around (Y, phi), carried to (Y, phi) at their rates d y_w / dY and d y_w / d phi,
+// seed Newton's method on dg/dy_w = 0 at the actual Y and roll, so the patch positions are
 // those of the exact profiles (to the resampling) and appear and vanish continuously
 // as the gap function's shape changes. Allocation-free after construction.
 #pragma once
@@ -44,6 +45,8 @@ struct PatchGeometry {
                                 // slope angle there)
   double rail_slope = 0.0;      // tan(angle)
   double wheel_angle = 0.0;     // the same in the wheelset frame (angle - phi), rad
+  double per_shift = 0.0;       // d wheel_y / d shift of this minimum, -
+  double per_roll = 0.0;        // d wheel_y / d phi, m/rad (how far it moves with the roll)
   HertzShape hertz;             // semi-axes and compliance per unit load
   double hertz_stiffness = 0.0; // N = hertz_stiffness * (normal approach)^(3/2)
   KalkerCoefficients kalker;    // at the patch's a/b
@@ -101,8 +104,12 @@ class WheelRailSide {
   std::vector<PatchGeometry> scan(double shift, double roll) const;
 
  private:
+  // A minimum at a table node, with the rates at which it moves: the query carries it to
+  // its own shift and roll to first order (on a crowned rail the tread contact moves some
+  // 3.5 mm per 5 mrad of roll, farther than Newton's reach from an untransported seed).
   struct Seed {
-    double wheel_y, gap, gap_roll, roll;  // at the table node's roll
+    double wheel_y, gap, gap_roll, roll, shift;  // at the table node
+    double per_shift, per_roll;                  // d wheel_y / d shift, d wheel_y / d roll
   };
   struct Row {
     int count = 0;
@@ -111,6 +118,7 @@ class WheelRailSide {
   void build();
   // Newton on dg/dy_w = 0 from y_w inside [lo, hi]; false if no minimum there.
   bool refine(double shift, double c, double s, double lo, double hi, double& y_w) const;
+  bool refine0(double shift, double c, double s, double lo, double hi, double& y_w, int&, int&) const;
   // Where Newton fails (conformal worn contact moves its minimum several millimetres with
   // a few mrad of roll): the lowest local minimum of the sampled gap within `reach` of y_w.
   bool search_near(double shift, double roll, double reach, double& y_w) const;

@@ -8,19 +8,24 @@
 namespace truckopt {
 namespace {
 
-// A wheel's patches as the wheelset sees them: +1 for the left wheel, -1 for the right,
-// whose patches are held mirrored.
+// A wheel's patches as the wheelset sees them (+1 for the left wheel, -1 for the right,
+// whose patches are held mirrored), with what the axle height's iteration needs of each:
+// the vertical force per vertical penetration^(3/2) (N = C (p cos gamma)^(3/2) acts along
+// the contact normal, its vertical part is N cos gamma) and the penetration at which that
+// patch alone would carry the load.
 struct Wheel {
   const WheelPatches& patches;
   double side;
+  double vertical[kMaxPatchesPerWheel] = {};
+  double alone[kMaxPatchesPerWheel] = {};
+  Wheel(const WheelPatches& P, double side_, double load) : patches(P), side(side_) {
+    for (int k = 0; k < P.count; ++k) {
+      const double c = std::cos(P.patch[k].angle);
+      vertical[k] = P.patch[k].hertz_stiffness * c * c * std::sqrt(c);
+      alone[k] = std::cbrt((load / vertical[k]) * (load / vertical[k]));
+    }
+  }
 };
-
-// Vertical force per vertical penetration^(3/2): N = C (p cos gamma)^(3/2) acts along the
-// contact normal, its vertical part is N cos gamma.
-double vertical_constant(const PatchGeometry& q) {
-  const double c = std::cos(q.angle);
-  return q.hertz_stiffness * c * c * std::sqrt(c);
-}
 
 // The axle height at which one wheel carries `load` with the roll moved by `droll` from
 // that of its patches, and the load-weighted sensitivities of that height to the roll and
@@ -33,15 +38,14 @@ bool axle_height(const Wheel& w, double droll, double load, WheelHeight& out) {
   const WheelPatches& P = w.patches;
   if (P.count == 0) return false;  // no patch: the wheel has left its rail
   int lowest = 0;
-  double q[kMaxPatchesPerWheel] = {}, e[kMaxPatchesPerWheel] = {};
+  double q[kMaxPatchesPerWheel] = {};
   for (int k = 0; k < P.count; ++k) {
     q[k] = P.patch[k].gap + w.side * P.patch[k].gap_roll * droll;
-    e[k] = vertical_constant(P.patch[k]);
     if (q[k] < q[lowest]) lowest = k;
   }
   // From the lowest patch alone (the others only add load): V(zeta) is convex and falling
   // in zeta, so Newton's method from this side converges monotonically.
-  double zeta = -q[lowest] - std::cbrt(std::pow(load / e[lowest], 2.0));
+  double zeta = -q[lowest] - w.alone[lowest];
   double sum_w = 0.0, sum_ws = 0.0, sum_wt = 0.0;
   for (int it = 0; it < 60; ++it) {
     double V = 0.0;
@@ -50,8 +54,8 @@ bool axle_height(const Wheel& w, double droll, double load, WheelHeight& out) {
       const double p = -(zeta + q[k]);
       if (!(p > 0.0)) continue;
       const double root = std::sqrt(p);
-      V += e[k] * p * root;
-      const double wk = 1.5 * e[k] * root;
+      V += w.vertical[k] * p * root;
+      const double wk = 1.5 * w.vertical[k] * root;
       sum_w += wk;
       sum_ws += wk * w.side * P.patch[k].gap_roll;
       sum_wt += wk * -w.side * P.patch[k].rail_slope;  // d gap / d y_W
@@ -68,8 +72,9 @@ bool axle_height(const Wheel& w, double droll, double load, WheelHeight& out) {
 }
 
 // Both wheels' heights agree: F(droll) = zeta_L - zeta_R = 0, by Newton's method.
-bool reference_roll(const Wheel& L, const Wheel& R, double load, double& droll, WheelHeight& hl,
-                    WheelHeight& hr) {
+bool reference_roll(const WheelPatches& left, const WheelPatches& right, double load, double& droll,
+                    WheelHeight& hl, WheelHeight& hr) {
+  const Wheel L(left, +1.0, load), R(right, -1.0, load);
   droll = 0.0;
   for (int it = 0; it < 30; ++it) {
     if (!axle_height(L, droll, load, hl) || !axle_height(R, droll, load, hr)) return false;
@@ -95,18 +100,24 @@ void move_to_roll(WheelPatches& P, double side, double droll) {
 
 PatchSearch elastic_reference(const WheelRailSide& side, double shift_left, double shift_right,
                               double wheel_load, double roll_guess, ElasticWheelsetGeometry& out) {
+  // The patches are searched at a roll and serve, moved to first order, at the reference
+  // roll droll away: their gaps (what loads them) to second order, their points off by
+  // per_roll * droll. They are searched again at the new roll until droll is below
+  // kSettled on a first search (most treads, where the rigid table's guess is the elastic
+  // roll to 1e-9) or kResearched after one (on a flange the points move 1-5 m/rad: at most
+  // 5e-6 m, and the contact angle 1e-4 rad). The passes are bounded; a last search serves
+  // at the roll it gives.
+  constexpr double kSettled = 1e-8, kResearched = 1e-6;  // rad
+  constexpr int kPasses = 4;
   double roll = roll_guess;
-  for (int pass = 0; pass < 4; ++pass) {
+  for (int pass = 0; pass < kPasses; ++pass) {
     if (side.find(shift_left, roll, out.left) != PatchSearch::ok ||
         side.find(-shift_right, -roll, out.right) != PatchSearch::ok)
       return PatchSearch::off_profile;
     double droll = 0.0;
     WheelHeight hl, hr;
-    if (!reference_roll({out.left, +1.0}, {out.right, -1.0}, wheel_load, droll, hl, hr))
-      return PatchSearch::off_profile;
-    // Patches found at `roll` serve to first order in droll: the gap to second order, about
-    // 1e-5 m of contact position per 1e-4 rad; farther, they are searched again.
-    if (std::abs(droll) < 1e-4 || pass == 3) {
+    if (!reference_roll(out.left, out.right, wheel_load, droll, hl, hr)) return PatchSearch::off_profile;
+    if (std::abs(droll) < (pass == 0 ? kSettled : kResearched) || pass == kPasses - 1) {
       move_to_roll(out.left, +1.0, droll);
       move_to_roll(out.right, -1.0, droll);
       out.roll = roll + droll;
@@ -122,15 +133,66 @@ PatchSearch elastic_reference(const WheelRailSide& side, double shift_left, doub
 
 namespace {
 
+// What the dynamic stage holds fixed of a patch: its creepages, offset and plane, and the
+// constants of its forces as powers of n = N^(1/3) (the semi-axes grow as n): Kalker's
+// coefficients f33 = k_long n^2, f11 = k_lat n^2, f12 = k_lat_spin n^3, f22 = k_spin n^4.
 struct PatchMotion {
   Creepage xi;
-  double lateral;   // signed contact offset y_k from the wheelset centre, m
-  double c, s;      // cosine and sine of the contact plane's angle
+  double lateral;          // signed contact offset y_k from the wheelset centre, m
+  double c, s;             // cosine and sine of the contact plane's angle
   double normal_constant;  // N = this * (vertical penetration)^(3/2)
+  double cube_root;        // n = this * (vertical penetration)^(1/2)
+  double k_long, k_lat, k_lat_spin, k_spin;
 };
 
-// The forces at unknowns u = (axle height change, roll change, lateral acceleration) and
-// the residuals of the vertical, roll and lateral equations.
+// A patch's creep forces at n = N^(1/3), saturated, and their derivatives in n.
+struct PatchCreep {
+  CreepForce f, df;
+};
+
+PatchCreep creep_at(const PatchMotion& pm, double n, double friction, bool saturate) {
+  const double n2 = n * n, n3 = n2 * n, n4 = n3 * n;
+  const Creepage& xi = pm.xi;
+  PatchCreep c;
+  c.f.longitudinal = -pm.k_long * n2 * xi.longitudinal;
+  c.f.lateral = -pm.k_lat * n2 * xi.lateral - pm.k_lat_spin * n3 * xi.spin;
+  c.f.spin_moment = pm.k_lat_spin * n3 * xi.lateral - pm.k_spin * n4 * xi.spin;
+  c.df.longitudinal = -2.0 * pm.k_long * n * xi.longitudinal;
+  c.df.lateral = -2.0 * pm.k_lat * n * xi.lateral - 3.0 * pm.k_lat_spin * n2 * xi.spin;
+  c.df.spin_moment = 3.0 * pm.k_lat_spin * n2 * xi.lateral - 4.0 * pm.k_spin * n3 * xi.spin;
+  const double magnitude = std::sqrt(c.f.longitudinal * c.f.longitudinal + c.f.lateral * c.f.lateral);
+  if (!saturate || !(magnitude > 0.0)) return c;
+  // epsilon(x), x = |F| / (mu N), N = n^3.
+  const double x = magnitude / (friction * n3);
+  const double d_magnitude = (c.f.longitudinal * c.df.longitudinal + c.f.lateral * c.df.lateral) / magnitude;
+  const double dx = d_magnitude / (friction * n3) - 3.0 * x / n;
+  double slope;
+  const double eps = saturation_of_ratio(x, slope), deps = slope * dx;
+  c.df.longitudinal = deps * c.f.longitudinal + eps * c.df.longitudinal;
+  c.df.lateral = deps * c.f.lateral + eps * c.df.lateral;
+  c.df.spin_moment = deps * c.f.spin_moment + eps * c.df.spin_moment;
+  c.f.longitudinal *= eps;
+  c.f.lateral *= eps;
+  c.f.spin_moment *= eps;
+  return c;
+}
+
+// A patch's forces in the track frame (A.26-A.37 with its angle), from its creep forces
+// and normal force; linear in both, so it serves their derivatives too.
+struct TrackForces {
+  double fx, fy, fz, mx, my, mz, ny, nz;
+};
+
+TrackForces to_track(const CreepForce& f, double N, double c, double s, double side, double psi) {
+  return {f.longitudinal - f.lateral * psi * c,  f.longitudinal * psi + f.lateral * c,
+          side * f.lateral * s,                  side * f.spin_moment * psi * s,
+          -side * f.spin_moment * s,             f.spin_moment * c,
+          -side * N * s,                         N * c};
+}
+
+// The forces at unknowns u = (axle height change, roll change, lateral acceleration), the
+// residuals of the vertical, roll and lateral equations and their Jacobian (exact: every
+// force depends on u through the patches' penetrations alone).
 struct Evaluation {
   const ElasticWheelsetGeometry& g;
   const WheelsetMotion& m;
@@ -138,8 +200,10 @@ struct Evaluation {
   const ElasticWheelRailParams& p;
   PatchMotion motion[2][kMaxPatchesPerWheel];
 
-  void residual(const double u[3], WheelsetContact& out, double r[3]) const {
+  void residual(const double u[3], WheelsetContact& out, double r[3], double J[3][3]) const {
     double Fy = 0.0, Fz = 0.0, Mx = 0.0, Mz = 0.0, My = 0.0;
+    for (int i = 0; i < 3; ++i) J[i][0] = J[i][1] = J[i][2] = 0.0;
+    const double psi = m.yaw;
     for (int w = 0; w < 2; ++w) {
       const WheelPatches& P = w == 0 ? g.left : g.right;
       const double side = w == 0 ? 1.0 : -1.0;
@@ -151,55 +215,51 @@ struct Evaluation {
         const PatchGeometry& q = P.patch[k];
         const PatchMotion& pm = motion[w][k];
         PatchForces& out_k = F.patches[k];
-        const double c = pm.c, s = pm.s;
         const double pen = -(g.axle_height + u[0] + q.gap + side * q.gap_roll * u[1]);
-        const double approach = pen > 0.0 ? pen * c : 0.0;
-        const double N = pen > 0.0 ? pm.normal_constant * pen * std::sqrt(pen) : 0.0;
-        CreepForce f{};
-        double a = 0.0, b = 0.0;
-        if (N > 0.0) {
-          const double scale = std::cbrt(N);
-          a = q.hertz.rolling_axis * scale;
-          b = q.hertz.lateral_axis * scale;
-          f = kalker_linear(patch_creep_coefficients(q.kalker, a, b, p.shear_modulus), pm.xi);
-          if (p.saturate) {
-            const double eps = saturation_coefficient(std::sqrt(f.longitudinal * f.longitudinal + f.lateral * f.lateral),
-                                                      p.friction_coefficient * N);
-            f.longitudinal *= eps;
-            f.lateral *= eps;
-            f.spin_moment *= eps;
+        double N = 0.0, n = 0.0;
+        PatchCreep creep{};
+        TrackForces t{};
+        if (pen > 0.0) {
+          const double root = std::sqrt(pen);
+          N = pm.normal_constant * pen * root;
+          n = pm.cube_root * root;
+          creep = creep_at(pm, n, p.friction_coefficient, p.saturate);
+          t = to_track(creep.f, N, pm.c, pm.s, side, psi);
+          // d/d pen: dN = 1.5 C sqrt(pen), dn = n / (2 pen).
+          const double dn = 0.5 * n / pen;
+          const CreepForce df{creep.df.longitudinal * dn, creep.df.lateral * dn, creep.df.spin_moment * dn};
+          const TrackForces d = to_track(df, 1.5 * pm.normal_constant * root, pm.c, pm.s, side, psi);
+          const double y = pm.lateral, z = q.height;
+          const double dr[3] = {d.fz + d.nz, y * (d.fz + d.nz) - z * (d.fy + d.ny) + d.mx,
+                                (d.fy + d.ny) / loads.mass};
+          for (int i = 0; i < 3; ++i) {
+            J[i][0] -= dr[i];
+            J[i][1] -= dr[i] * side * q.gap_roll;
           }
         }
-        // Into the track frame (A.26-A.37 with this patch's angle).
-        const double psi = m.yaw;
-        const double fx = f.longitudinal - f.lateral * psi * c;
-        const double fy = f.longitudinal * psi + f.lateral * c;
-        const double fz = side * f.lateral * s;
-        const double mz = f.spin_moment * c, my = -side * f.spin_moment * s;
-        const double mx = side * f.spin_moment * psi * s;
-        const double ny = -side * N * s, nz = N * c;
+        const CreepForce& f = creep.f;
         const double y = pm.lateral, z = q.height;
-        Fy += fy + ny;
-        Fz += fz + nz;
-        Mx += y * (fz + nz) - z * (fy + ny) + mx;
-        Mz += -y * fx - y * psi * (fy + ny) + mz;
-        My += -q.rolling_radius * fx + my;
+        Fy += t.fy + t.ny;
+        Fz += t.fz + t.nz;
+        Mx += y * (t.fz + t.nz) - z * (t.fy + t.ny) + t.mx;
+        Mz += -y * t.fx - y * psi * (t.fy + t.ny) + t.mz;
+        My += -q.rolling_radius * t.fx + t.my;
         F.normal += N;
-        F.fx += fx; F.fy += fy; F.fz += fz;
-        F.mx += mx; F.my += my; F.mz += mz;
-        F.ny += ny; F.nz += nz;
+        F.fx += t.fx; F.fy += t.fy; F.fz += t.fz;
+        F.mx += t.mx; F.my += t.my; F.mz += t.mz;
+        F.ny += t.ny; F.nz += t.nz;
         out_k.normal = N;
         out_k.angle = q.angle;
         out_k.wheel_y = q.wheel_y;
         out_k.rail_y = q.rail_y;
         out_k.rolling_radius = q.rolling_radius;
-        out_k.penetration = approach;
-        out_k.semi_axis_rolling = a;
-        out_k.semi_axis_lateral = b;
+        out_k.penetration = pen > 0.0 ? pen * pm.c : 0.0;
+        out_k.semi_axis_rolling = q.hertz.rolling_axis * n;
+        out_k.semi_axis_lateral = q.hertz.lateral_axis * n;
         out_k.creepage = pm.xi;
         out_k.creep = f;
-        out_k.fy = fy;
-        out_k.ny = ny;
+        out_k.fy = t.fy;
+        out_k.ny = t.ny;
         out_k.wear_number = wear_number(f, pm.xi);
         F.wear_number += out_k.wear_number;
         if (N > most_load) {
@@ -215,6 +275,8 @@ struct Evaluation {
     r[0] = Fz - loads.vertical_load;
     r[1] = Mx - (loads.roll_inertia * roll_accel + loads.roll_moment);
     r[2] = (loads.lateral_force + Fy) / loads.mass - u[2];
+    J[1][2] = -loads.roll_inertia * loads.roll_slope;
+    J[2][2] = -1.0;
     out.yaw_moment = Mz;
     out.spin_moment = My;
   }
@@ -243,6 +305,14 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
       pm.c = std::cos(q.angle);
       pm.s = std::sin(q.angle);
       pm.normal_constant = q.hertz_stiffness * pm.c * std::sqrt(pm.c);
+      pm.cube_root = std::cbrt(pm.normal_constant);
+      // Kalker's coefficients at unit n: the semi-axes' constants (a = rolling_axis n).
+      const CreepCoefficients unit = patch_creep_coefficients(q.kalker, q.hertz.rolling_axis,
+                                                              q.hertz.lateral_axis, p.shear_modulus);
+      pm.k_long = unit.longitudinal;
+      pm.k_lat = unit.lateral;
+      pm.k_lat_spin = unit.lateral_spin;
+      pm.k_spin = unit.spin;
       // Creepages at this patch (A.41-A.50 with its own position, radius and angle).
       pm.xi.longitudinal = 1.0 + y * m.curvature - r / r0 - y * m.yaw_rate / V - r * m.spin_rate / V;
       pm.xi.lateral = (lateral_slip + r * m.roll_rate / V) / std::cos(d);
@@ -261,12 +331,11 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
     return std::abs(r[0]) / scale_n + std::abs(r[1]) / (scale_n * lever) + std::abs(r[2]) / scale_a;
   };
   double u[3] = {0.0, 0.0, 0.0};
-  double J[3][3] = {};
-  bool have_jacobian = false, converged = false;
+  double J[3][3], Jt[3][3];
+  bool converged = false;
   int iterations = 0;
-  double last_size = 0.0;
   double r[3];
-  ev.residual(u, *now, r);
+  ev.residual(u, *now, r, J);
   for (int it = 1; it <= kMaxIterations; ++it) {
     iterations = it;
     const double size = size_of(r);
@@ -274,37 +343,23 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
       converged = true;
       break;
     }
-    // A chord iteration: the Jacobian (forward differences) kept while it contracts the
-    // residual tenfold a pass.
-    if (!have_jacobian || (last_size > 0.0 && size > 0.1 * last_size)) {
-      const double steps[3] = {1e-10, 1e-10, 1e-7 * scale_a};
-      for (int k = 0; k < 3; ++k) {
-        double up[3] = {u[0], u[1], u[2]};
-        up[k] += steps[k];
-        double rk[3];
-        ev.residual(up, *trial_forces, rk);
-        for (int i = 0; i < 3; ++i) J[i][k] = (rk[i] - r[i]) / steps[k];
-      }
-      have_jacobian = true;
-    }
-    last_size = size;
     double du[3];
     newton_step3(J, r, du);
     // Backtracking: a full step can unload a wheel's only patch (its force is flat at zero
-    // there, and the next Jacobian singular); halve it until the residual falls.
-    // The accepted trial's forces and residual are the next iteration's.
+    // there, and the Jacobian singular); halve it until the residual falls. The accepted
+    // trial's forces, residual and Jacobian are the next iteration's.
     double t = 1.0;
     for (int half = 0; half < 12; ++half, t *= 0.5) {
       const double trial[3] = {u[0] + t * du[0], u[1] + t * du[1], u[2] + t * du[2]};
       double rt[3];
-      ev.residual(trial, *trial_forces, rt);
+      ev.residual(trial, *trial_forces, rt, Jt);
       if (size_of(rt) < size || half == 11) {
         for (int i = 0; i < 3; ++i) u[i] = trial[i], r[i] = rt[i];
+        std::copy(&Jt[0][0], &Jt[0][0] + 9, &J[0][0]);
         std::swap(now, trial_forces);
         break;
       }
     }
-    if (t < 1.0) have_jacobian = false;  // off the Newton path: a fresh Jacobian next
   }
   WheelsetContact& out = *now;
   out.iterations = iterations;

@@ -9,14 +9,18 @@
 //
 //  1. the reference (phase 2 of the derivative): the roll phi_ref and axle height at which
 //     each wheel carries the static wheel load, with its slope d phi / dy_W (implicit
-//     differentiation). This is the roll the suspension sees; in the limit of stiff contact
+//     differentiation), the patches searched again at the roll found until it moves less
+//     than 1e-6 rad (1e-8 on the first search), so that the result does not depend on
+//     where the search started. This is the roll the suspension sees; in the limit of stiff contact
 //     it is the rigid contact's roll, and the load transfer of the dynamic stage changes it
 //     only by the difference of the two wheels' Hertzian approaches over the track gauge
 //     (about 1e-5 rad);
 //  2. the dynamic equilibrium (phase 4): axle height, roll and lateral acceleration change
 //     from the reference so that the patches' normal and creep forces balance the vertical
 //     load, the roll moment (with the roll inertia I_WX phi_ddot) and close the lateral
-//     equation, by Newton's method from the creep-free reference at every call, to 1e-11.
+//     equation, by Newton's method from the creep-free reference at every call, to 1e-11,
+//     with the exact Jacobian (every force depends on the unknowns through the patches'
+//     penetrations alone).
 #pragma once
 
 #include "contact/elastic_geometry.hpp"

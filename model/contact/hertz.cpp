@@ -97,14 +97,14 @@ HertzShape shape(double rolling_curvature, double lateral_curvature, const Elast
                  const Ellipse& el) {
   // A: the smaller half curvature; the major axis lies along its direction.
   const double A = 0.5 * std::min(rolling_curvature, lateral_curvature);
-  const double Es = m.contact_modulus();
-  const double major = std::cbrt(3.0 * el.f1 / (2.0 * kPi * A * Es));
+  const double q = 3.0 / (2.0 * kPi * m.contact_modulus());
+  const double major = std::cbrt(q * el.f1 / A);
   const double minor = el.k * major;
   HertzShape s;
   const bool major_rolling = rolling_curvature <= lateral_curvature;
   s.rolling_axis = major_rolling ? major : minor;
   s.lateral_axis = major_rolling ? minor : major;
-  s.compliance = std::pow(3.0 / (2.0 * kPi * Es), 2.0 / 3.0) * std::cbrt(A) * el.f2;
+  s.compliance = std::cbrt(q * q * A) * el.f2;
   return s;
 }
 

@@ -226,5 +226,18 @@ TEST(WearNumber, IsNonNegativeForRandomForcesAndCreepages) {
   }
 }
 
+// The slope the elastic contact's exact Jacobian uses is the law's derivative, on both
+// branches and across x = 3 (where the law is continuous with its slope).
+TEST(CreepSaturation, TheSlopeOfTheRatioLawIsItsDerivative) {
+  for (double x : {0.01, 0.5, 1.5, 2.9, 2.999, 3.0, 3.5, 10.0}) {
+    double slope = 0.0, unused = 0.0;
+    const double h = 1e-6;
+    const double value = saturation_of_ratio(x, slope);
+    const double quotient = (saturation_of_ratio(x + h, unused) - saturation_of_ratio(x - h, unused)) / (2.0 * h);
+    EXPECT_NEAR(slope, quotient, 1e-6) << x;
+    EXPECT_EQ(value, saturation_coefficient(x * 1000.0, 1000.0)) << x;
+  }
+}
+
 }  // namespace
 }  // namespace truckopt

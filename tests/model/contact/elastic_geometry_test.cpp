@@ -224,6 +224,34 @@ TEST(ElasticGeometry, FindAgreesWithTheFullScan) {
   EXPECT_GT(compared, 150);
 }
 
+// Each patch's rates of motion (used to carry the seed table's minima to the query's shift
+// and roll) are the difference quotients of the minimum's position, on tread and flange.
+TEST(ElasticGeometry, APatchMovesWithShiftAndRollAtItsStatedRates) {
+  const WheelRailSide& side = baseline_side();
+  for (double Y : {0.0, 3e-3, 7.5e-3}) {
+    WheelPatches at, up, down;
+    const double roll = 1e-3, h = 1e-6;
+    ASSERT_EQ(side.find(Y, roll, at), PatchSearch::ok);
+    for (int k = 0; k < at.count; ++k) {
+      const PatchGeometry& p = at.patch[k];
+      auto nearest = [&](const WheelPatches& w) {
+        double best = 1.0;
+        for (int j = 0; j < w.count; ++j)
+          if (std::abs(w.patch[j].wheel_y - p.wheel_y) < std::abs(best - p.wheel_y)) best = w.patch[j].wheel_y;
+        return best;
+      };
+      ASSERT_EQ(side.find(Y, roll + h, up), PatchSearch::ok);
+      ASSERT_EQ(side.find(Y, roll - h, down), PatchSearch::ok);
+      const double per_roll = (nearest(up) - nearest(down)) / (2.0 * h);
+      EXPECT_NEAR(p.per_roll, per_roll, 1e-3 * std::abs(per_roll) + 1e-4) << Y;
+      ASSERT_EQ(side.find(Y + h, roll, up), PatchSearch::ok);
+      ASSERT_EQ(side.find(Y - h, roll, down), PatchSearch::ok);
+      const double per_shift = (nearest(up) - nearest(down)) / (2.0 * h);
+      EXPECT_NEAR(p.per_shift, per_shift, 1e-3 * std::abs(per_shift) + 1e-4) << Y;
+    }
+  }
+}
+
 TEST(ElasticGeometry, StiffSteelGivesTheRigidContactTable) {
   const Pair pair = baseline_pair();
   const NewWheelProfile wheel(pair.wheel);
