@@ -327,8 +327,13 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
   const double scale_n = std::max(loads.vertical_load, 1.0);
   const double lever = std::max(g.left.count ? g.left.patch[0].lateral : 0.75, 0.1);
   const double scale_a = scale_n / loads.mass;
+  // The scaled residual's Euclidean norm: Newton's direction descends it wherever the
+  // Jacobian is regular, so the backtracking below always finds a decrease (the sum of
+  // absolute values it replaced need not: on a worn flange at 79 degrees Newton's steps
+  // cycled between two lateral accelerations for all 30 iterations).
   auto size_of = [&](const double r[3]) {
-    return std::abs(r[0]) / scale_n + std::abs(r[1]) / (scale_n * lever) + std::abs(r[2]) / scale_a;
+    const double a = r[0] / scale_n, b = r[1] / (scale_n * lever), c = r[2] / scale_a;
+    return std::sqrt(a * a + b * b + c * c);
   };
   double u[3] = {0.0, 0.0, 0.0};
   double J[3][3], Jt[3][3];
@@ -367,11 +372,18 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
   std::copy(&J[0][0], &J[0][0] + 9, &out.jacobian[0][0]);
   out.lateral_accel = u[2];
   out.wheel_lift = !(out.left.normal > 0.0) || !(out.right.normal > 0.0);
+  // Flange climb: a loaded patch at the flange tip, or no quasi-static position at all
+  // while a patch on the flank carries load (the wheel rises on its flange faster than
+  // the equilibrium without vertical inertia can follow: on the worn pair at 79 degrees
+  // the residual's least value stays at three quarters of the load).
+  constexpr double kFlank = 65.0 * 3.14159265358979323846 / 180.0;  // rad, below every flank here
   for (int w = 0; w < 2; ++w) {
     const WheelForces& F = w == 0 ? out.left : out.right;
-    for (int k = 0; k < F.patch_count; ++k)
-      if (F.patches[k].normal > 0.0 && std::abs(F.patches[k].wheel_y - p.flange_tip) < p.flange_tip_margin)
+    for (int k = 0; k < F.patch_count; ++k) {
+      const PatchForces& q = F.patches[k];
+      if (q.normal > 0.0 && (std::abs(q.wheel_y - p.flange_tip) < p.flange_tip_margin || (!converged && q.angle > kFlank)))
         out.flange_climb = true;
+    }
   }
   return out;
 }

@@ -120,5 +120,31 @@ TEST(ElasticWheelset, ItsJacobianGivesTheSolutionsSensitivityToTheLateralLoad) {
   EXPECT_NEAR(quotient, predicted, 1e-3 * std::abs(predicted));
 }
 
+// Pushed onto its flank harder than the flank can hold without the wheel rising (400 kN
+// against 140 kN of vertical load), the wheelset has no quasi-static position: the run
+// ends on flange climb or wheel lift, not on a silently unconverged contact.
+TEST(ElasticWheelset, NoEquilibriumWithALoadedFlankIsFlangeClimb) {
+  Flanging f;
+  const auto side = testing::new_freight_wheel_elastic();
+  const double Y = 8.25e-3;  // on the 75 degree flank
+  ASSERT_EQ(elastic_reference(*side, Y, Y, kWheelLoad, 0.0, f.g), PatchSearch::ok);
+  f.loads.roll_slope = f.g.roll_slope;
+  f.loads.lateral_force = -400e3;  // N, toward the left wheel's flange
+  const WheelsetContact c = solve_elastic_wheelset(f.g, f.m, f.loads, f.p);
+  std::printf("pushed onto the flank: converged %d, flange climb %d, lateral acceleration %.3g m/s^2\n",
+              c.converged, c.flange_climb, c.lateral_accel);
+  std::printf("  left (flanging) wheel %.0f N, right %.0f N, wheel lift %d\n", c.left.normal, c.right.normal,
+              c.wheel_lift);
+  // Either no position carries the load while the flank does (climb), or the least
+  // residual the search reaches has the flanging wheel off its rail (lift): a physical end.
+  EXPECT_TRUE(c.converged || c.flange_climb || c.wheel_lift);
+  EXPECT_TRUE(c.flange_climb || c.wheel_lift);
+  // Pushed gently, it holds and nothing climbs.
+  f.loads.lateral_force = 0.0;
+  const WheelsetContact held = solve_elastic_wheelset(f.g, f.m, f.loads, f.p);
+  EXPECT_TRUE(held.converged);
+  EXPECT_FALSE(held.flange_climb);
+}
+
 }  // namespace
 }  // namespace truckopt
