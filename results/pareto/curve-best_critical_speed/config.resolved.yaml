@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459394.275
+    longitudinal_stiffness: 1459392.656
     longitudinal_damping: 0
-    lateral_stiffness: 220553727
+    lateral_stiffness: 346883397
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 145329655.7
-    bending_stiffness: 13558.76849
+    shear_stiffness: 145873239.6
+    bending_stiffness: 13598.6749
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705
@@ -92,4 +92,4 @@ run:
   bdf_max_order: 2
   bdf_events: on
 initial:
-  state: [0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 0, 0]
+  state: [0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 0, 0]

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459394.2754610614
+    longitudinal_stiffness: 1459392.6563638065
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 220553727.00306886
+    lateral_stiffness: 346883396.99438524
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 145329655.6899336
-    bending_stiffness: 13558.768491566911
+    shear_stiffness: 145873239.60425738
+    bending_stiffness: 13598.6748956552
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 2537338.658
+    longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 7187921.68
+    lateral_stiffness: 40981086.5
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 8954825.726
-    bending_stiffness: 506983.8439
+    shear_stiffness: 1459390.294
+    bending_stiffness: 45594.93026
   secondary:
     type: viscous
     lateral_stiffness: 350253.6705
@@ -92,4 +92,4 @@ run:
   bdf_max_order: 2
   bdf_events: on
 initial:
-  state: [0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 5.083620306e-05, 1.429514525e-05, -1.429514525e-05, 0, 0, 0, 0, 0, 0]
+  state: [0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 5.083620305e-05, 1.429514524e-05, -1.429514524e-05, 0, 0, 0, 0, 0, 0]

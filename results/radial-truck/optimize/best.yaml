@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 2537338.6580687263
+    longitudinal_stiffness: 1459390.2937206363
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 7187921.6800070284
+    lateral_stiffness: 40981086.501817293
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 8954825.726439964
-    bending_stiffness: 506983.84385972423
+    shear_stiffness: 1459390.2937206363
+    bending_stiffness: 45594.930257220178
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
