@@ -84,12 +84,6 @@ bool wheelset_contact(const ContactModel& c, int i, const State& x, double rail_
                      same(memo.geometry, g) && same(memo.motion, m) && same(memo.loads, loads);
   if (!known) {
     if (c.elastic) {
-      // The elastic wheelset's roll, like its height, is quasi-static: it follows the patch
-      // forces (roll stiffness ~5e8 N m/rad against I_WX = 608 kg m^2: 140 Hz, far above the
-      // model's modes), so its inertia goes with the vertical one. Kept, I_WX phi' y_ddot
-      // of a flange-root impact (y_ddot ~ 1e2 m/s^2) left the roll and vertical equations
-      // without any solution with both wheels loaded.
-      loads.roll_inertia = 0.0;
       ws.contact[i] = solve_elastic_wheelset(ws.elastic[i], m, loads, c.elastic_params);
       summarise(ws.contact[i].left, g.roll, +1.0, g.left);
       summarise(ws.contact[i].right, g.roll, -1.0, g.right);

@@ -118,7 +118,6 @@ class WheelRailSide {
   void build();
   // Newton on dg/dy_w = 0 from y_w inside [lo, hi]; false if no minimum there.
   bool refine(double shift, double c, double s, double lo, double hi, double& y_w) const;
-  bool refine0(double shift, double c, double s, double lo, double hi, double& y_w, int&, int&) const;
   // Where Newton fails (conformal worn contact moves its minimum several millimetres with
   // a few mrad of roll): the lowest local minimum of the sampled gap within `reach` of y_w.
   bool search_near(double shift, double roll, double reach, double& y_w) const;

@@ -271,11 +271,10 @@ struct Evaluation {
       }
       F.contact_angle_track = flange_most > -1e9 ? flange_most : (P.count ? P.patch[0].angle : 0.0);
     }
-    const double roll_accel = loads.roll_slope * u[2] + loads.roll_accel_offset;
+    // The roll, like the height, is quasi-static: no I_WX phi_ddot (elastic_wheelset.hpp).
     r[0] = Fz - loads.vertical_load;
-    r[1] = Mx - (loads.roll_inertia * roll_accel + loads.roll_moment);
+    r[1] = Mx - loads.roll_moment;
     r[2] = (loads.lateral_force + Fy) / loads.mass - u[2];
-    J[1][2] = -loads.roll_inertia * loads.roll_slope;
     J[2][2] = -1.0;
     out.yaw_moment = Mz;
     out.spin_moment = My;

@@ -17,10 +17,13 @@
 //     (about 1e-5 rad);
 //  2. the dynamic equilibrium (phase 4): axle height, roll and lateral acceleration change
 //     from the reference so that the patches' normal and creep forces balance the vertical
-//     load, the roll moment (with the roll inertia I_WX phi_ddot) and close the lateral
+//     load, the roll moment and close the lateral
 //     equation, by Newton's method from the creep-free reference at every call, to 1e-11,
 //     with the exact Jacobian (every force depends on the unknowns through the patches'
-//     penetrations alone).
+//     penetrations alone). The roll's inertia is left out with the vertical one: the
+//     patches' roll stiffness (~5e8 N m/rad against I_WX = 608 kg m^2) puts the roll at
+//     140 Hz, far above the model's modes; kept, I_WX phi' y_ddot of a flange-root impact
+//     (y_ddot ~ 1e2 m/s^2) left no height and roll with both wheels loaded.
 #pragma once
 
 #include "contact/elastic_geometry.hpp"
@@ -52,8 +55,9 @@ struct ElasticWheelRailParams {
   double flange_tip_margin = 0.0;       // m
 };
 
-// Stage 2. `loads.roll_slope` must be the reference's; the result's left and right hold
-// the sums over each wheel's patches and the patches themselves.
+// Stage 2 (loads.roll_inertia, roll_slope and roll_accel_offset serve the rigid table only);
+// the result's left and right hold the sums over each wheel's patches and the patches
+// themselves.
 WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const WheelsetMotion& m,
                                        const WheelsetLoads& loads, const ElasticWheelRailParams& p);
 

@@ -120,30 +120,30 @@ TEST(ElasticWheelset, ItsJacobianGivesTheSolutionsSensitivityToTheLateralLoad) {
   EXPECT_NEAR(quotient, predicted, 1e-3 * std::abs(predicted));
 }
 
-// Pushed onto its flank harder than the flank can hold without the wheel rising (400 kN
-// against 140 kN of vertical load), the wheelset has no quasi-static position: the run
-// ends on flange climb or wheel lift, not on a silently unconverged contact.
-TEST(ElasticWheelset, NoEquilibriumWithALoadedFlankIsFlangeClimb) {
+// Loaded by a roll moment the patches cannot balance with both wheels down (one and a half
+// times the vertical load over half the gauge), the flanging wheelset has no quasi-static
+// position: the run ends on flange climb or wheel lift, not on a silently unconverged
+// contact. (A lateral load alone cannot do it: the lateral acceleration takes it up.)
+TEST(ElasticWheelset, NoEquilibriumWithALoadedFlankEndsTheRun) {
   Flanging f;
   const auto side = testing::new_freight_wheel_elastic();
   const double Y = 8.25e-3;  // on the 75 degree flank
   ASSERT_EQ(elastic_reference(*side, Y, Y, kWheelLoad, 0.0, f.g), PatchSearch::ok);
   f.loads.roll_slope = f.g.roll_slope;
-  f.loads.lateral_force = -400e3;  // N, toward the left wheel's flange
-  const WheelsetContact c = solve_elastic_wheelset(f.g, f.m, f.loads, f.p);
-  std::printf("pushed onto the flank: converged %d, flange climb %d, lateral acceleration %.3g m/s^2\n",
-              c.converged, c.flange_climb, c.lateral_accel);
-  std::printf("  left (flanging) wheel %.0f N, right %.0f N, wheel lift %d\n", c.left.normal, c.right.normal,
-              c.wheel_lift);
-  // Either no position carries the load while the flank does (climb), or the least
-  // residual the search reaches has the flanging wheel off its rail (lift): a physical end.
-  EXPECT_TRUE(c.converged || c.flange_climb || c.wheel_lift);
-  EXPECT_TRUE(c.flange_climb || c.wheel_lift);
-  // Pushed gently, it holds and nothing climbs.
-  f.loads.lateral_force = 0.0;
+  for (double sign : {+1.0, -1.0}) {
+    f.loads.roll_moment = sign * 1.5 * f.loads.vertical_load * 0.75;  // N m
+    const WheelsetContact c = solve_elastic_wheelset(f.g, f.m, f.loads, f.p);
+    std::printf("roll moment %+.0f N m: converged %d, flange climb %d, wheel lift %d (left %.0f N, right %.0f N)\n",
+                f.loads.roll_moment, c.converged, c.flange_climb, c.wheel_lift, c.left.normal, c.right.normal);
+    EXPECT_FALSE(c.converged);
+    EXPECT_TRUE(c.flange_climb || c.wheel_lift);
+  }
+  // Without it, it holds and nothing climbs.
+  f.loads.roll_moment = 0.0;
   const WheelsetContact held = solve_elastic_wheelset(f.g, f.m, f.loads, f.p);
   EXPECT_TRUE(held.converged);
   EXPECT_FALSE(held.flange_climb);
+  EXPECT_FALSE(held.wheel_lift);
 }
 
 }  // namespace
