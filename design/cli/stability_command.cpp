@@ -89,7 +89,8 @@ int run_stability(const StabilityArgs& a) {
     s["speed_range_mps"] = {speeds.front(), speeds.back()};
     std::string report = c.name + ":";
     if (a.method != "nonlinear") {
-      const LinearCriticalSpeed l = linear_critical_speed(c.vehicle, table, c.stability.linearisation, speeds);
+      const LinearCriticalSpeed l =
+          linear_critical_speed(c.vehicle, table, c.stability.linearisation, speeds, 1e-3, /*scan_modes=*/true);
       std::string eig = "speed_mps,mode,real_per_s,imag_per_s,frequency_Hz,damping_ratio,description\n";
       for (const auto& sample : l.scan)
         for (std::size_t k = 0; k < sample.modes.size(); ++k) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -189,6 +190,7 @@ std::vector<Dof> dof_table(const VehicleParams& p) {
 
 std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(m.A);
+  const Eigen::MatrixXcd vectors = es.eigenvectors();  // assembled on each call: once
   const std::vector<Dof> dofs = dof_table(car.params());
   std::vector<Mode> out;
   for (int k = 0; k < es.eigenvalues().size(); ++k) {
@@ -205,7 +207,7 @@ std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
     for (std::size_t i = 0; i < m.states.size(); ++i) {
       const Dof& d = dofs[m.states[i]];
       if (d.inertia <= 0.0) continue;
-      const double e = d.inertia * std::norm(es.eigenvectors()(static_cast<int>(i), k));
+      const double e = d.inertia * std::norm(vectors(static_cast<int>(i), k));
       share.push_back({e, d.name});
       total += e;
     }
@@ -223,59 +225,110 @@ std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
   return out;
 }
 
+SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
+                                                     const LinearisationOptions& o, double v_low,
+                                                     double v_high) {
+  if (!(v_low > 0.0 && v_high > v_low))
+    throw std::invalid_argument("state matrix over speed: need 0 < v_low < v_high");
+  const double v[3] = {v_low, std::sqrt(v_low * v_high), v_high};
+  StateMatrix m[3];
+  for (int k = 0; k < 3; ++k) m[k] = state_matrix(linearised_car(params, table, v[k], o));
+  states_ = m[0].states;
+  if (m[1].states != states_ || m[2].states != states_)
+    throw std::runtime_error("state matrix over speed: the moving states differ between speeds");
+  // Each element's (a0, a1, a2) from a0 + v a1 + a2 / v at the three speeds.
+  Eigen::Matrix3d basis;
+  for (int k = 0; k < 3; ++k) basis.row(k) << 1.0, v[k], 1.0 / v[k];
+  const Eigen::Matrix3d inverse = basis.inverse();
+  a0_ = inverse(0, 0) * m[0].A + inverse(0, 1) * m[1].A + inverse(0, 2) * m[2].A;
+  a1_ = inverse(1, 0) * m[0].A + inverse(1, 1) * m[1].A + inverse(1, 2) * m[2].A;
+  a2_ = inverse(2, 0) * m[0].A + inverse(2, 1) * m[1].A + inverse(2, 2) * m[2].A;
+}
+
+double least_stable_real_part(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
+  double top = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < es.eigenvalues().size(); ++k) {
+    const std::complex<double> l = es.eigenvalues()[k];
+    if (std::abs(l) >= 1e-9) top = std::max(top, l.real());
+  }
+  return top;
+}
+
 LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
                                           const LinearisationOptions& o,
-                                          const std::vector<double>& speeds, double tolerance) {
+                                          const std::vector<double>& speeds, double tolerance,
+                                          bool scan_modes) {
   if (speeds.size() < 2) throw std::invalid_argument("linear critical speed: need two speeds");
+  if (!(speeds.front() > 0.0) || !std::is_sorted(speeds.begin(), speeds.end()) || speeds.front() == speeds.back())
+    throw std::invalid_argument("linear critical speed: speeds must be positive and ascending");
+  const SpeedDependentStateMatrix A(params, table, o, speeds.front(), speeds.back());
   LinearCriticalSpeed r;
-  auto least_stable = [&](double v, std::vector<Mode>* all) {
-    const FreightCar car = linearised_car(params, table, v, o);
-    std::vector<Mode> ms = modes(car, state_matrix(car));
-    const Mode top = ms.front();
-    if (all) *all = std::move(ms);
-    return top;
+  auto growth = [&](double v) {
+    ++r.eigen_solutions;
+    return least_stable_real_part(A.at(v));
   };
-  double lo = 0, hi = 0;
-  Mode m_lo, m_hi;
+  // The modes, with their shapes, of the car at speed v (its own car for the dof table).
+  auto modes_at = [&](double v) {
+    return modes(linearised_car(params, table, v, o), StateMatrix{A.at(v), A.states()});
+  };
+  auto least_stable_mode = [&](double v) { return modes_at(v).front(); };
+  if (scan_modes)
+    for (double v : speeds) r.scan.push_back({v, modes_at(v)});
+  double lo = 0.0, hi = 0.0, g_lo = 0.0, g_hi = 0.0;
   bool bracket = false;
   for (std::size_t i = 0; i < speeds.size(); ++i) {
-    LinearCriticalSpeed::Sample s{speeds[i], {}};
-    const Mode top = least_stable(speeds[i], &s.modes);
-    r.scan.push_back(std::move(s));
-    if (top.eigenvalue.real() > 0.0) {
+    const double g = growth(speeds[i]);
+    if (g > 0.0) {
       if (i == 0) {
         r.status = LinearCriticalSpeed::Status::unstable_at_lowest_speed;
         r.speed = speeds[0];
-        r.mode = top;
+        r.mode = least_stable_mode(speeds[0]);
         return r;
       }
-      lo = speeds[i - 1];
       hi = speeds[i];
-      m_hi = top;
+      g_hi = g;
       bracket = true;
       break;
     }
-    m_lo = top;
+    lo = speeds[i];
+    g_lo = g;
   }
   if (!bracket) {
     r.status = LinearCriticalSpeed::Status::stable_in_range;
     r.speed = speeds.back();
-    r.mode = m_lo;
+    r.mode = least_stable_mode(speeds.back());
     return r;
   }
-  while (hi - lo > tolerance) {
-    const double mid = 0.5 * (lo + hi);
-    const Mode top = least_stable(mid, nullptr);
-    if (top.eigenvalue.real() > 0.0) {
-      hi = mid;
-      m_hi = top;
+  // Illinois: regula falsi whose retained end's value is halved when the same end is kept
+  // twice running, so the bracket shrinks from both sides (superlinear, never leaving it).
+  // The growth rate is continuous in speed but kinks where the least stable mode changes;
+  // bracketing keeps that safe.
+  int replaced = 0;  // +1: hi replaced last, -1: lo
+  double root = 0.5 * (lo + hi);
+  for (int pass = 0; pass < 100 && hi - lo > tolerance; ++pass) {
+    root = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(root > lo && root < hi)) root = 0.5 * (lo + hi);
+    const double g = growth(root);
+    if (g == 0.0) {
+      lo = hi = root;
+      break;
+    }
+    if (g > 0.0) {
+      hi = root;
+      g_hi = g;
+      if (replaced == 1) g_lo *= 0.5;
+      replaced = 1;
     } else {
-      lo = mid;
+      lo = root;
+      g_lo = g;
+      if (replaced == -1) g_hi *= 0.5;
+      replaced = -1;
     }
   }
   r.status = LinearCriticalSpeed::Status::found;
   r.speed = 0.5 * (lo + hi);
-  r.mode = m_hi;
+  r.mode = least_stable_mode(hi);
   return r;
 }
 

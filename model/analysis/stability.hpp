@@ -63,6 +63,28 @@ struct Mode {
 // first). Each complex pair appears once (positive imaginary part).
 std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m);
 
+// The state matrix's known dependence on speed on tangent track: creepages are relative
+// velocities over V (creep damping ~ 1/V), the gyroscopic and kinematic coupling terms go
+// with V, the suspension's with neither, so A(V) = A0 + V A1 + A2 / V exactly. Fitted from
+// the state matrices at three speeds, it gives A at any speed for three additions instead
+// of a hundred right-hand sides.
+class SpeedDependentStateMatrix {
+ public:
+  // The state matrices at v_low, sqrt(v_low v_high) and v_high (0 < v_low < v_high).
+  SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
+                            const LinearisationOptions& options, double v_low, double v_high);
+  Eigen::MatrixXd at(double speed) const { return a0_ + speed * a1_ + a2_ / speed; }
+  const std::vector<int>& states() const { return states_; }
+
+ private:
+  Eigen::MatrixXd a0_, a1_, a2_;
+  std::vector<int> states_;
+};
+
+// The largest real part among A's eigenvalues (the rigid modes at |lambda| < 1e-9 left
+// out, as modes() does), from the eigenvalues alone: half the cost of the modes.
+double least_stable_real_part(const Eigen::MatrixXd& A);
+
 struct LinearCriticalSpeed {
   enum class Status { found, stable_in_range, unstable_at_lowest_speed } status;
   double speed = 0.0;  // m/s, when found
@@ -71,14 +93,17 @@ struct LinearCriticalSpeed {
     double speed;
     std::vector<Mode> modes;
   };
-  std::vector<Sample> scan;  // the speeds scanned, for root loci
+  std::vector<Sample> scan;  // the speeds scanned with their modes (root loci), when asked
+  int eigen_solutions = 0;   // eigenvalue problems solved (scan and search)
 };
 
 // Scans `speeds` (ascending) for the first sign change of the least stable mode's real
-// part, then bisects to `tolerance` (m/s).
+// part, from the eigenvalues of A(V) alone, then finds the crossing in that interval by
+// regula falsi (Illinois) to `tolerance` (m/s). The crossing mode's shape is computed
+// once, at the end; the modes at every scanned speed only with `scan_modes`.
 LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
                                           const LinearisationOptions& options,
                                           const std::vector<double>& speeds,
-                                          double tolerance = 0.05);
+                                          double tolerance = 1e-3, bool scan_modes = false);
 
 }  // namespace truckopt

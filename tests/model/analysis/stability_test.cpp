@@ -229,3 +229,55 @@ TEST(Hunting, ABaselineRunAtWalkingSpeedIsNoLimitCycle) {
 
 }  // namespace
 }  // namespace truckopt
+
+namespace truckopt {
+namespace {
+
+// A(V) = A0 + V A1 + A2 / V from three speeds gives the state matrix at any other speed:
+// the baseline, the Coulomb car (its friction made viscous) and the radial truck, each
+// at speeds between and beyond the fitted ones, against the matrix formed directly.
+TEST(LinearStability, TheStateMatrixIsAffineInSpeedAndItsReciprocal) {
+  const ContactTable table(testing::new_freight_wheel_table(), testing::kNewFreightWheelFlangeAngle);
+  for (const VehicleParams& p : {testing::baseline_vehicle(), testing::coulomb_vehicle(), testing::radial_vehicle()}) {
+    const SpeedDependentStateMatrix A(p, table, LinearisationOptions{}, 5.0, 60.0);
+    for (double v : {7.3, 23.7, 41.0, 75.0}) {
+      const StateMatrix direct = state_matrix(linearised_car(p, table, v, LinearisationOptions{}));
+      ASSERT_EQ(direct.states, A.states());
+      const double scale = direct.A.cwiseAbs().maxCoeff();
+      EXPECT_LT((A.at(v) - direct.A).cwiseAbs().maxCoeff(), 1e-8 * scale) << v << " m/s";
+    }
+  }
+}
+
+// The search (eigenvalues of the fitted A(V), regula falsi) against the plain one: modes
+// of the directly formed matrix at each speed, bisected to 1e-4 m/s. The issue asks for
+// agreement within 0.05 m/s; both resolve far finer.
+TEST(LinearStability, TheFastSearchFindsTheCrossingOfTheDirectBisection) {
+  const ContactTable table(testing::new_freight_wheel_table(), testing::kNewFreightWheelFlangeAngle);
+  std::vector<double> speeds;
+  for (int i = 0; i < 12; ++i) speeds.push_back(5.0 + 5.0 * i);
+  for (const VehicleParams& p : {testing::baseline_vehicle(), testing::radial_vehicle()}) {
+    auto growth = [&](double v) {
+      const FreightCar car = linearised_car(p, table, v, LinearisationOptions{});
+      return modes(car, state_matrix(car)).front().eigenvalue.real();
+    };
+    double lo = 0, hi = 0;
+    for (std::size_t i = 1; i < speeds.size(); ++i)
+      if (growth(speeds[i]) > 0) {
+        lo = speeds[i - 1];
+        hi = speeds[i];
+        break;
+      }
+    ASSERT_GT(hi, 0.0);
+    while (hi - lo > 1e-4) (growth(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+    const LinearCriticalSpeed fast = linear_critical_speed(p, table, LinearisationOptions{}, speeds);
+    ASSERT_EQ(fast.status, LinearCriticalSpeed::Status::found);
+    EXPECT_NEAR(fast.speed, 0.5 * (lo + hi), 2e-3);
+    EXPECT_LT(fast.eigen_solutions, 25);
+    EXPECT_TRUE(fast.scan.empty());
+    EXPECT_NEAR(fast.mode.eigenvalue.real(), 0.0, 1e-2);  // at the crossing
+  }
+}
+
+}  // namespace
+}  // namespace truckopt
