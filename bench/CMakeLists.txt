@@ -13,3 +13,8 @@ target_link_libraries(truckopt_curve_entry_bench PRIVATE truckopt_design benchma
 # Not a Google Benchmark: the integrator accuracy and speed-up tables of bench/README.md.
 add_executable(truckopt_integrator_accuracy integrator_accuracy.cpp)
 target_link_libraries(truckopt_integrator_accuracy PRIVATE truckopt_design)
+
+# Not a Google Benchmark: the curving metrics from the integrator's steps against a fine
+# output grid (issue 19's 0.1 %), with the time each takes.
+add_executable(truckopt_metrics_accuracy metrics_accuracy.cpp)
+target_link_libraries(truckopt_metrics_accuracy PRIVATE truckopt_design)

@@ -15,7 +15,10 @@ ScenarioResult run_one(const VehicleParams& p, const Scenario& s) {
   try {
     const FreightCar car = s.make_car(p);
     Workspace ws = car.make_workspace();
-    const CurvingRun run = run_curving(car, car.centred_equilibrium(ws), s.simulation);
+    // The summary alone: observed at the integrator's steps, not on the output grid.
+    SimulationOptions metrics_only = s.simulation;
+    metrics_only.output_grid = false;
+    const CurvingRun run = run_curving(car, car.centred_equilibrium(ws), metrics_only);
     r.status = run.simulation.status;
     r.message = run.simulation.message;
     r.curving = run.curving;

@@ -62,6 +62,8 @@ bool SimulationOptions::IsValid(std::string* why) const {
   };
   if (!(duration > 0.0)) return fail("duration must be positive");
   if (!(output_interval > 0.0)) return fail("output interval must be positive");
+  if (step_observations < 0) return fail("observations inside a step must be at least 0");
+
   if (!(rk4_step > 0.0 && thesis_off_flange_step > 0.0 && thesis_on_flange_step > 0.0))
     return fail("RK4 steps must be positive");
   return adaptive.IsValid(why) && stiff.IsValid(why);
@@ -100,6 +102,19 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     r.samples.push_back(o);
     if (sink) sink(o);
   }
+}
+
+// The sink's observations at `count` evenly spaced points inside the last step.
+bool inside_step(const FreightCar& car, const Stepper<State>& stepper, int count, Workspace& ws,
+                 const ObservationSink& sink) {
+  const double t0 = stepper.t_old(), h = stepper.t() - t0;
+  for (int j = 1; j <= count; ++j) {
+    const double t = t0 + h * j / (count + 1);
+    Observation o;
+    if (!observe(car, t, stepper.dense(t), ws, o)) return false;
+    sink(o);
+  }
+  return true;
 }
 
 BdfOptions bdf_options(const StiffOptions& o) {
@@ -147,8 +162,8 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.status = s;
     r.message = describe(s, ws, t);
   };
-  const long n_samples_hint = static_cast<long>(std::ceil(opt.duration / opt.output_interval)) + 2;
-  r.samples.reserve(static_cast<std::size_t>(n_samples_hint));
+  if (opt.output_grid)
+    r.samples.reserve(static_cast<std::size_t>(std::ceil(opt.duration / opt.output_interval)) + 2);
   Observation o0;
   if (!observe(car, 0.0, initial, ws_obs, o0)) {
     fail(from_model(ws_obs.status), ws_obs, 0.0);
@@ -206,9 +221,14 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       step_failed(s, stepper->t());
       break;
     }
-    if (!sample(car, next, dt_out, stepper->t_old(), stepper->t(),
-                [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
-      fail(from_model(ws_obs.status), ws_obs, next * dt_out);
+    if (opt.output_grid) {
+      if (!sample(car, next, dt_out, stepper->t_old(), stepper->t(),
+                  [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
+        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
+        break;
+      }
+    } else if (sink && !inside_step(car, *stepper, opt.step_observations, ws_obs, sink)) {
+      fail(from_model(ws_obs.status), ws_obs, stepper->t());
       break;
     }
     // The step's end, unless a grid point fell on it: for the sink always, and as the last

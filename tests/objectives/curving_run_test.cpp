@@ -61,3 +61,39 @@ TEST(CurvingRun, NadalExceedanceIsZeroOnTangentTrack) {
 
 }  // namespace
 }  // namespace truckopt
+
+namespace truckopt {
+namespace {
+
+// An optimiser's evaluation observes at the integrator's steps only (no output grid): its
+// peaks and wear work equal a 1 ms grid's within the 0.1 %, on the baseline and
+// the radial truck, each on the 2.5 degree entry and on a 5 degree curve.
+TEST(CurvingRun, StepObservationsGiveTheFineGridsMetricsWithinATenthOfAPercent) {
+  for (testing::ThesisCase c : {testing::baseline_case(), testing::radial_case()})
+    for (double degrees : {2.5, 5.0}) {
+      SCOPED_TRACE(std::to_string(degrees) + " degrees");
+      c.track.curvature = curvature_from_degree_of_curve(degrees * testing::kDegree);
+      const FreightCar car = c.make_car();
+      Workspace ws = car.make_workspace();
+      SimulationOptions grid = c.simulation, steps = c.simulation;
+      grid.output_interval = 1e-3;
+      steps.output_grid = false;
+      const CurvingRun fine = run_curving(car, car.centred_equilibrium(ws), grid);
+      const CurvingRun fast = run_curving(car, car.centred_equilibrium(ws), steps);
+      ASSERT_EQ(fast.simulation.status, RunStatus::ok) << fast.simulation.message;
+      EXPECT_EQ(fast.simulation.samples.size(), 2u);  // the first and the last: no histories kept
+      EXPECT_LT(relative(fast.curving.total_wear_work, fine.curving.total_wear_work), 1e-3);
+      EXPECT_LT(relative(fast.curving.peak_flange_force, fine.curving.peak_flange_force), 1e-3);
+      for (int i = 0; i < kWheelsetCount; ++i) {
+        const WheelsetCurving &f = fine.curving.wheelsets[i], &s = fast.curving.wheelsets[i];
+        EXPECT_LT(relative(s.peak_flange_force, f.peak_flange_force), 1e-3) << "wheelset " << i + 1;
+        EXPECT_LT(relative(s.wear_work, f.wear_work), 1e-3) << "wheelset " << i + 1;
+        EXPECT_LT(relative(s.peak_angle_of_attack, f.peak_angle_of_attack), 1e-3) << "wheelset " << i + 1;
+        // A minimum over 50 ms windows: a dip between two steps is seen by the grid only.
+        EXPECT_LT(relative(s.sustained_l_over_v, f.sustained_l_over_v), 5e-3) << "wheelset " << i + 1;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace truckopt
