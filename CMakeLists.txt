@@ -8,6 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Executables export their symbols to the modules they open (problems/pagmo_module.hpp).
+set(CMAKE_ENABLE_EXPORTS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(TRUCKOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
