@@ -2,10 +2,17 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 // Every call goes through the PMPI_ names: Ipopt's sequential MUMPS (libdmumps_seq)
 // exports stub MPI_Init, MPI_Finalize, MPI_Comm_rank and MPI_Wtime, and the dynamic linker
@@ -55,22 +62,37 @@ std::size_t decode(const std::string& in, Evaluation& e) {
   return head[0];
 }
 
-// This rank's share of a batch: indices i with i mod size == rank.
-std::vector<std::size_t> share(std::size_t count) {
-  std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(MpiSession::rank()); i < count;
-       i += static_cast<std::size_t>(MpiSession::size()))
-    mine.push_back(i);
-  return mine;
-}
+// Work on the wire: a worker asks for designs (kRequestTag, how many it can take); rank 0
+// answers with their indices (kWorkTag; none: the batch is done for it).
+constexpr int kRequestTag = 8, kWorkTag = 9;
 
-// Runs this rank's share of the broadcast designs, reporting each through `done`.
-void run_share(const Problem& inner, const std::vector<std::vector<double>>& xs,
-               const std::function<void(std::size_t, const Evaluation&)>& done) {
-  const std::vector<std::size_t> mine = share(xs.size());
+// The next designs of a batch, taken by rank 0's own threads and by its dispatcher for the
+// other ranks alike: whoever is free takes the next ones.
+class WorkQueue {
+ public:
+  explicit WorkQueue(std::size_t count) : count_(count) {}
+  std::vector<std::uint64_t> take(std::size_t n) {
+    std::vector<std::uint64_t> out;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = next_.fetch_add(1);
+      if (i >= count_) break;
+      out.push_back(i);
+    }
+    return out;
+  }
+
+ private:
+  std::size_t count_;
+  std::atomic<std::size_t> next_{0};
+};
+
+// Evaluates designs `indices` of `xs` on this rank's threads, each reported through `done`.
+void run_designs(const Problem& inner, const std::vector<std::vector<double>>& xs,
+                 const std::vector<std::uint64_t>& indices,
+                 const std::function<void(std::size_t, const Evaluation&)>& done) {
   std::vector<std::vector<double>> subset;
-  for (std::size_t i : mine) subset.push_back(xs[i]);
-  inner.batch_fitness(subset, [&](std::size_t k, const Evaluation& e) { done(mine[k], e); });
+  for (std::uint64_t i : indices) subset.push_back(xs[i]);
+  inner.batch_fitness(subset, [&](std::size_t k, const Evaluation& e) { done(indices[k], e); });
 }
 
 std::vector<std::vector<double>> receive_batch(const Header& h) {
@@ -130,41 +152,91 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
   for (const auto& x : xs) flat.insert(flat.end(), x.begin(), x.end());
   PMPI_Bcast(flat.data(), static_cast<int>(flat.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
 
+  // Dynamic scheduling: a dispatcher thread (the only one to call MPI during the batch)
+  // answers the other ranks' requests from the queue and collects their results, while
+  // this thread's evaluations take from the same queue, `threads_` designs at a time.
+  // Every design's evaluation is deterministic, so which rank ran it changes nothing.
   std::vector<Evaluation> out(xs.size());
-  std::size_t local = 0;
-  run_share(inner_, xs, [&](std::size_t i, const Evaluation& e) {
+  WorkQueue queue(xs.size());
+  std::mutex report;  // finished() and out[] from both threads
+  auto record = [&](std::size_t i, const Evaluation& e) {
+    const std::lock_guard<std::mutex> lock(report);
     out[i] = e;
-    ++local;
     if (finished) finished(i, e);
+  };
+  std::exception_ptr dispatch_error;
+  std::thread dispatcher([&] {
+    try {
+      for (int released = 0; released < MpiSession::size() - 1;) {
+        // Polled with a nap, not a blocking probe: Open MPI's blocking calls spin, and this
+        // thread shares rank 0's cores with its evaluations. A request waits 0.1 ms at most,
+        // against an evaluation's ten.
+        MPI_Status status;
+        int pending = 0;
+        PMPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
+        if (!pending) {
+          std::this_thread::sleep_for(std::chrono::microseconds(100));
+          continue;
+        }
+        int bytes = 0;
+        PMPI_Get_count(&status, MPI_CHAR, &bytes);
+        std::string message(static_cast<std::size_t>(bytes), '\0');
+        PMPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+                  MPI_STATUS_IGNORE);
+        if (status.MPI_TAG == kRequestTag) {
+          std::uint64_t wanted = 0;
+          if (message.size() != sizeof wanted) throw std::runtime_error("mpi: a malformed request");
+          std::memcpy(&wanted, message.data(), sizeof wanted);
+          const std::vector<std::uint64_t> work = queue.take(static_cast<std::size_t>(wanted));
+          PMPI_Send(work.data(), static_cast<int>(work.size()), MPI_UINT64_T, status.MPI_SOURCE, kWorkTag,
+                    MPI_COMM_WORLD);
+          if (work.empty()) ++released;  // its results all came before this request
+          continue;
+        }
+        Evaluation e;
+        const std::size_t i = decode(message, e);
+        if (i >= xs.size()) throw std::runtime_error("mpi: a result for a design not asked");
+        e.x = xs[i];
+        record(i, e);
+      }
+    } catch (...) {
+      dispatch_error = std::current_exception();
+    }
   });
-  for (std::size_t received = local; received < xs.size(); ++received) {
-    MPI_Status status;
-    PMPI_Probe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &status);
-    int bytes = 0;
-    PMPI_Get_count(&status, MPI_CHAR, &bytes);
-    std::string message(static_cast<std::size_t>(bytes), '\0');
-    PMPI_Recv(message.data(), bytes, MPI_CHAR, status.MPI_SOURCE, kResultTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    Evaluation e;
-    const std::size_t i = decode(message, e);
-    if (i >= xs.size()) throw std::runtime_error("mpi: a result for a design not asked");
-    e.x = xs[i];
-    out[i] = e;
-    if (finished) finished(i, e);
+  for (;;) {
+    const std::vector<std::uint64_t> work = queue.take(threads_);
+    if (work.empty()) break;
+    run_designs(inner_, xs, work, record);
   }
+  dispatcher.join();
+  if (dispatch_error) std::rethrow_exception(dispatch_error);
   return out;
 }
 
-void serve_evaluations(const Problem& inner) {
+void serve_evaluations(const Problem& inner, int threads) {
   if (!g_active) return;
   for (;;) {
     Header h;
     broadcast_header(h);
     if (h.count == 0) return;
     const std::vector<std::vector<double>> xs = receive_batch(h);
-    run_share(inner, xs, [](std::size_t i, const Evaluation& e) {
-      const std::string m = encode(i, e);
-      PMPI_Send(m.data(), static_cast<int>(m.size()), MPI_CHAR, 0, kResultTag, MPI_COMM_WORLD);
-    });
+    for (;;) {  // ask for as many designs as this rank has threads, until none are left
+      const std::uint64_t wanted = static_cast<std::uint64_t>(std::max(1, threads));
+      PMPI_Send(&wanted, static_cast<int>(sizeof wanted), MPI_CHAR, 0, kRequestTag, MPI_COMM_WORLD);
+      MPI_Status status;
+      PMPI_Probe(0, kWorkTag, MPI_COMM_WORLD, &status);
+      int count = 0;
+      PMPI_Get_count(&status, MPI_UINT64_T, &count);
+      std::vector<std::uint64_t> work(static_cast<std::size_t>(count));
+      PMPI_Recv(work.data(), count, MPI_UINT64_T, 0, kWorkTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (work.empty()) break;
+      for (std::uint64_t i : work)
+        if (i >= xs.size()) throw std::runtime_error("mpi: work for a design not in the batch");
+      run_designs(inner, xs, work, [](std::size_t i, const Evaluation& e) {
+        const std::string m = encode(i, e);
+        PMPI_Send(m.data(), static_cast<int>(m.size()), MPI_CHAR, 0, kResultTag, MPI_COMM_WORLD);
+      });
+    }
   }
 }
 

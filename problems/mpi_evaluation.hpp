@@ -1,8 +1,10 @@
 // Evaluation across machines with MPI (OpenMPI): the solver runs on rank 0 and every
-// batch it asks (a generation, Ipopt's difference probes, a sweep) is dealt round-robin to
-// all ranks, rank 0 included; each rank runs its share with its own threads and sends each
-// result back as it finishes. Designs are evaluated deterministically, so the answers, and
-// with them the solver's path, are the same for any number of ranks.
+// batch it asks (a generation, Ipopt's difference probes, a sweep) is handed out
+// dynamically: each rank, rank 0 included, takes as many designs as it has threads, and
+// when it has finished them takes the next, so a slow design (a hard-flanging run) holds
+// up no rank's share. Results are sent back as they finish. Designs are evaluated
+// deterministically, so the answers, and with them the solver's path, are the same for
+// any number of ranks and any order of completion.
 //
 //   mpirun -np 8 --hostfile hosts truckopt pareto study.yaml
 //
@@ -29,7 +31,9 @@ class MpiSession {
 // Its destruction releases the other ranks (they return from serve_evaluations).
 class MpiProblem : public Problem {
  public:
-  explicit MpiProblem(const Problem& inner) : inner_(inner) {}
+  // `threads`: the designs this rank evaluates at once (the problem's own threads).
+  explicit MpiProblem(const Problem& inner, int threads = 1)
+      : inner_(inner), threads_(static_cast<std::size_t>(threads < 1 ? 1 : threads)) {}
   ~MpiProblem() override;
   MpiProblem(const MpiProblem&) = delete;
   MpiProblem& operator=(const MpiProblem&) = delete;
@@ -45,9 +49,11 @@ class MpiProblem : public Problem {
 
  private:
   const Problem& inner_;
+  std::size_t threads_;
 };
 
-// The other ranks: evaluate their share of every batch rank 0 sends, until it is done.
-void serve_evaluations(const Problem& inner);
+// The other ranks: take `threads` designs at a time of every batch rank 0 sends and
+// evaluate them, until it is done.
+void serve_evaluations(const Problem& inner, int threads = 1);
 
 }  // namespace truckopt

@@ -115,7 +115,7 @@ int run_optimize(const OptimizeArgs& a) {
   }
   try {
     const auto problem = make_curving_problem(s.setup, s.constrained);
-    const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
+    const MpiProblem spread(*problem, s.setup->threads);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "optimize", a.resume ? FolderUse::resume : FolderUse::fresh);
     const auto db = open_evaluations(dir.path(), a.resume, s.identity);
     resume_on_interrupt(resume_command("optimize", a, dir.path()));

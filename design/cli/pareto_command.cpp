@@ -136,7 +136,7 @@ int run_pareto(const ParetoArgs& a) {
   try {
     const auto start = std::chrono::steady_clock::now();
     const auto problem = make_curving_problem(s.setup, s.constrained);
-    const MpiProblem spread(*problem);  // from here on, leaving releases the other ranks
+    const MpiProblem spread(*problem, s.setup->threads);  // from here on, leaving releases the other ranks
     RunDirectory dir(a.out, "pareto", a.resume ? FolderUse::resume : FolderUse::fresh);
     const auto db = open_evaluations(dir.path(), a.resume, s.identity);
     resume_on_interrupt(resume_command("pareto", a, dir.path()));

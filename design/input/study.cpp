@@ -297,7 +297,7 @@ int serve_study(const std::string& path, const std::vector<std::string>& overrid
   try {
     const Study s = read_study(path, overrides, kind);
     const auto problem = make_curving_problem(s.setup, s.constrained);
-    serve_evaluations(*problem);
+    serve_evaluations(*problem, s.setup->threads);
     return 0;
   } catch (const std::exception&) {
     return 2;  // rank 0 reads the same study and says what is wrong
