@@ -41,6 +41,7 @@ add_library(truckopt_design
   input/case_writer.cpp
   input/contact_source.cpp
   input/contact_table_io.cpp
+  input/geometry_cache.cpp
   input/geometry_plausibility.cpp
   input/profile_io.cpp
   input/profile_table.cpp

@@ -9,6 +9,7 @@
 #include "contact/rigid_contact.hpp"
 #include "input/config_error.hpp"
 #include "input/contact_table_io.hpp"
+#include "input/geometry_cache.hpp"
 #include "input/profile_io.hpp"
 #include "input/profile_table.hpp"
 
@@ -121,33 +122,25 @@ ContactTableData solve_aar1b_136re(const ContactSpec& c) {
   }
 }
 
-}  // namespace
-
-ContactTableData build_contact_table(const ContactSpec& c) {
-  if (c.type == "table") return read_contact_table_csv(c.file);
+ContactTableData solve_table(const ContactSpec& c) {
   if (c.type == "profiles") return solve_profiles(c);
   if (c.type == "aar1b_136re") return solve_aar1b_136re(c);
   return solve_new_freight_wheel(c);
 }
 
-const ContactTableData& ContactTableCache::table(const ContactSpec& spec) {
-  const std::string key = spec_key(spec);
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = tables_.find(key);
-  if (it != tables_.end()) return it->second;
-  return tables_.emplace(key, build_contact_table(spec)).first->second;
+// The files a spec's geometry is read from (their contents join the cache key).
+std::vector<std::string> profile_files(const ContactSpec& c) {
+  if (c.type != "profiles") return {};
+  const ProfilePair pair = profile_pair(c);
+  return {pair.wheel_file, pair.rail_file};
 }
 
-std::size_t ContactTableCache::size() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return tables_.size();
+std::string elastic_key(const ContactSpec& spec) {
+  return spec_key(spec) +
+         fmt::format("|{:.17g},{:.17g},{:.17g}", spec.youngs_modulus, spec.poisson_ratio, spec.patch_fade_depth);
 }
 
-ContactTableData contact_table_for(const ContactSpec& spec, ContactTableCache* cache) {
-  return cache ? cache->table(spec) : build_contact_table(spec);
-}
-
-std::shared_ptr<const WheelRailSide> build_elastic_contact(const ContactSpec& c) {
+std::shared_ptr<const WheelRailSide> solve_elastic(const ContactSpec& c) {
   ElasticContactOptions opt;
   opt.steel = {c.youngs_modulus, c.poisson_ratio};
   opt.fade_depth = c.patch_fade_depth;
@@ -170,9 +163,46 @@ std::shared_ptr<const WheelRailSide> build_elastic_contact(const ContactSpec& c)
   throw ConfigError("contact: the elastic contact needs profiles, not a table file");
 }
 
+}  // namespace
+
+// Solved tables and elastic geometry come through the disk cache (geometry_cache.hpp):
+// bytes that do not read back (which an intact entry never gives) are built afresh.
+ContactTableData build_contact_table(const ContactSpec& c) {
+  if (c.type == "table") return read_contact_table_csv(c.file);
+  ContactTableData d;
+  if (from_bytes(cached_geometry("rigid table|" + spec_key(c), profile_files(c), [&] { return to_bytes(solve_table(c)); }),
+                 d))
+    return d;
+  return solve_table(c);
+}
+
+const ContactTableData& ContactTableCache::table(const ContactSpec& spec) {
+  const std::string key = spec_key(spec);
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = tables_.find(key);
+  if (it != tables_.end()) return it->second;
+  return tables_.emplace(key, build_contact_table(spec)).first->second;
+}
+
+std::size_t ContactTableCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return tables_.size();
+}
+
+ContactTableData contact_table_for(const ContactSpec& spec, ContactTableCache* cache) {
+  return cache ? cache->table(spec) : build_contact_table(spec);
+}
+
+std::shared_ptr<const WheelRailSide> build_elastic_contact(const ContactSpec& c) {
+  if (c.type == "table") return solve_elastic(c);  // refused with its reason
+  const std::string bytes =
+      cached_geometry("elastic contact|" + elastic_key(c), profile_files(c), [&] { return solve_elastic(c)->to_bytes(); });
+  if (auto side = WheelRailSide::from_bytes(bytes)) return side;
+  return solve_elastic(c);
+}
+
 std::shared_ptr<const WheelRailSide> ContactTableCache::elastic(const ContactSpec& spec) {
-  const std::string key = spec_key(spec) + fmt::format("|{:.17g},{:.17g},{:.17g}", spec.youngs_modulus, spec.poisson_ratio,
-                                                     spec.patch_fade_depth);
+  const std::string key = elastic_key(spec);
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = elastic_.find(key);
   if (it != elastic_.end()) return it->second;

@@ -1,5 +1,7 @@
 #include "contact/contact_table.hpp"
 
+#include "contact/byte_stream.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -135,6 +137,24 @@ bool ContactTable::evaluate(double y_left, double y_right, ContactGeometry& out)
   out.roll_slope = 0.5 * (dpl + dpr);
   out.roll_curvature = 0.5 * (d2pl + d2pr);
   return true;
+}
+
+}  // namespace truckopt
+
+namespace truckopt {
+
+std::string to_bytes(const ContactTableData& d) {
+  ByteWriter out;
+  for (const std::vector<double>* v : {&d.y, &d.r_left, &d.r_right, &d.delta_left, &d.delta_right, &d.roll}) out.put(*v);
+  out.put(d.source);
+  return out.bytes();
+}
+
+bool from_bytes(const std::string& bytes, ContactTableData& d) {
+  ByteReader in(bytes);
+  for (std::vector<double>* v : {&d.y, &d.r_left, &d.r_right, &d.delta_left, &d.delta_right, &d.roll})
+    if (!in.get(*v)) return false;
+  return in.get(d.source) && in.done() && d.IsValid(nullptr);
 }
 
 }  // namespace truckopt

@@ -40,6 +40,10 @@ struct ContactTableData {
   bool IsValid(std::string* why) const;
 };
 
+// A table as bytes and back, for a cache on disk; false for bytes that are not a valid table.
+std::string to_bytes(const ContactTableData& d);
+bool from_bytes(const std::string& bytes, ContactTableData& d);
+
 class ContactTable {
  public:
   // Contact angle above which a wheel is said to be "on the flange": the contact point

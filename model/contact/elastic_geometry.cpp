@@ -1,6 +1,7 @@
 #include "contact/elastic_geometry.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -331,6 +332,50 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
             [](const PatchGeometry& a, const PatchGeometry& b) { return a.wheel_y < b.wheel_y; });
   fade_in(shift, c, s, out);
   return out.count > 0 ? PatchSearch::ok : PatchSearch::off_profile;
+}
+
+}  // namespace truckopt
+
+namespace truckopt {
+
+std::string WheelRailSide::to_bytes() const {
+  static_assert(std::is_trivially_copyable_v<ElasticContactOptions> && std::is_trivially_copyable_v<Row>);
+  ByteWriter out;
+  out.put(options_);
+  wheel_.write(out);
+  rail_.write(out);
+  // Each row's seeds in use only: most rows hold two or three of their twelve places.
+  out.put(static_cast<std::uint64_t>(rows_.size()));
+  for (const Row& row : rows_) {
+    out.put(row.count);
+    for (int k = 0; k < row.count; ++k) out.put(row.seed[static_cast<std::size_t>(k)]);
+  }
+  out.put(shifts_);
+  out.put(rolls_);
+  out.put(flange_tip_);
+  return out.bytes();
+}
+
+std::shared_ptr<const WheelRailSide> WheelRailSide::from_bytes(const std::string& bytes) {
+  std::shared_ptr<WheelRailSide> side(new WheelRailSide);
+  ByteReader in(bytes);
+  auto read_rows = [&] {
+    std::uint64_t n = 0;
+    if (!in.get(n) || n > bytes.size()) return false;
+    side->rows_.resize(n);
+    for (Row& row : side->rows_) {
+      if (!in.get(row.count) || row.count < 0 || row.count > static_cast<int>(row.seed.size())) return false;
+      for (int k = 0; k < row.count; ++k)
+        if (!in.get(row.seed[static_cast<std::size_t>(k)])) return false;
+    }
+    return true;
+  };
+  const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) && read_rows() &&
+                    in.get(side->shifts_) && in.get(side->rolls_) && in.get(side->flange_tip_);
+  if (!read || !in.done() || side->shifts_ < 1 || side->rolls_ < 1 ||
+      side->rows_.size() != static_cast<std::size_t>(side->shifts_) * static_cast<std::size_t>(side->rolls_))
+    return nullptr;
+  return side;
 }
 
 }  // namespace truckopt

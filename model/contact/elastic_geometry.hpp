@@ -19,6 +19,7 @@
 // as the gap function's shape changes. Allocation-free after construction.
 #pragma once
 
+#include <memory>
 #include <array>
 #include <string>
 #include <vector>
@@ -105,10 +106,16 @@ class WheelRailSide {
   const UniformCurve& wheel() const { return wheel_; }
   const UniformCurve& rail() const { return rail_; }
 
+  // The built side as bytes and back, for a cache on disk (design/input/geometry_cache):
+  // bytes of this build of the program only. nullptr for bytes it cannot read.
+  std::string to_bytes() const;
+  static std::shared_ptr<const WheelRailSide> from_bytes(const std::string& bytes);
+
   // All local minima of the gap at (shift, roll) with gaps (for reports and tests; allocates).
   std::vector<PatchGeometry> scan(double shift, double roll) const;
 
  private:
+  WheelRailSide() = default;
   // A minimum at a table node, with the rates at which it moves: the query carries it to
   // its own shift and roll to first order (on a crowned rail the tread contact moves some
   // 3.5 mm per 5 mrad of roll, farther than Newton's reach from an untransported seed).

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <vector>
 
+#include "contact/byte_stream.hpp"
+
 namespace truckopt {
 
 struct CurvePoint {
@@ -36,6 +38,18 @@ class UniformCurve {
     }
     cells_.resize(cells);
     for (int i = 0; i < cells; ++i) cells_[i] = hermite(nodes[i], nodes[i + 1], h_);
+  }
+
+  // Its cells as bytes and back (for a cache on disk); read() false on short or bad data.
+  void write(ByteWriter& out) const {
+    out.put(y0_);
+    out.put(h_);
+    out.put(cells_);
+  }
+  bool read(ByteReader& in) {
+    if (!in.get(y0_) || !in.get(h_) || !in.get(cells_) || !(h_ > 0.0) || cells_.empty()) return false;
+    inv_h_ = 1.0 / h_;
+    return true;
   }
 
   double y_min() const { return y0_; }

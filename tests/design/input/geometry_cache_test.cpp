@@ -1,0 +1,126 @@
+// Tests of design/input/geometry_cache.cpp: contact geometry kept on disk between
+// processes, read back bit for bit, rebuilt when an entry is damaged or its profile files
+// change, and never in the way when there is nowhere to keep it.
+#include "input/geometry_cache.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "input/contact_source.hpp"
+#include "support/cases.hpp"
+#include "support/files.hpp"
+
+namespace truckopt {
+namespace {
+
+// TRUCKOPT_CACHE_DIR set for one test.
+class CacheFolder {
+ public:
+  explicit CacheFolder(const std::string& value) { setenv("TRUCKOPT_CACHE_DIR", value.c_str(), 1); }
+  ~CacheFolder() { unsetenv("TRUCKOPT_CACHE_DIR"); }
+};
+
+std::vector<std::filesystem::path> entries(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> out;
+  if (std::filesystem::exists(folder))
+    for (const auto& e : std::filesystem::directory_iterator(folder)) out.push_back(e.path());
+  return out;
+}
+
+TEST(GeometryCache, ASecondBuildReadsTheEntryAndGetsTheSameBytes) {
+  testing::TempFolder dir;
+  const CacheFolder cache((dir / "cache").string());
+  int builds = 0;
+  auto build = [&] {
+    ++builds;
+    return std::string("geometry bytes \0 with a zero", 28);
+  };
+  const std::string first = cached_geometry("key", {}, build);
+  const std::string second = cached_geometry("key", {}, build);
+  EXPECT_EQ(builds, 1);
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(entries(dir / "cache").size(), 1u);
+  cached_geometry("another key", {}, build);
+  EXPECT_EQ(builds, 2);
+  EXPECT_EQ(entries(dir / "cache").size(), 2u);
+}
+
+TEST(GeometryCache, ADamagedEntryIsRebuiltAndReplaced) {
+  testing::TempFolder dir;
+  const CacheFolder cache((dir / "cache").string());
+  int builds = 0;
+  auto build = [&] {
+    ++builds;
+    return std::string(1000, 'g');
+  };
+  cached_geometry("key", {}, build);
+  const std::filesystem::path entry = entries(dir / "cache").at(0);
+  for (const std::uintmax_t size : {std::uintmax_t{0}, std::uintmax_t{40}, std::filesystem::file_size(entry) - 1}) {
+    std::filesystem::resize_file(entry, size);  // a write cut short, or a truncated copy
+    EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+  }
+  {  // one byte of the payload changed: the checksum catches it
+    std::fstream f(entry, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(entry) - 20));
+    f.put('x');
+  }
+  EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+  EXPECT_EQ(builds, 5);
+  EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+  EXPECT_EQ(builds, 5);  // the last rebuild was stored intact
+}
+
+TEST(GeometryCache, AChangedProfileFileIsANewEntry) {
+  testing::TempFolder dir;
+  const CacheFolder cache((dir / "cache").string());
+  const std::filesystem::path profile = dir / "wheel.csv";
+  std::ofstream(profile) << "0,0\n";
+  int builds = 0;
+  auto build = [&] { return std::to_string(++builds); };
+  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "1");
+  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "1");
+  std::ofstream(profile) << "0,1\n";
+  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "2");
+}
+
+TEST(GeometryCache, OffOrUnwritableBuildsEveryTime) {
+  int builds = 0;
+  auto build = [&] { return std::to_string(++builds); };
+  {
+    const CacheFolder off("off");
+    EXPECT_EQ(geometry_cache_folder(), "");
+    cached_geometry("key", {}, build);
+    cached_geometry("key", {}, build);
+  }
+  {
+    const CacheFolder nowhere("/proc/truckopt-no-such-place");
+    cached_geometry("key", {}, build);
+  }
+  EXPECT_EQ(builds, 3);
+}
+
+// Through the contact source: the baseline's elastic contact and table read back from the
+// cache equal those built afresh, bit for bit.
+TEST(GeometryCache, TheBaselinesElasticContactAndTableComeBackUnchanged) {
+  testing::TempFolder dir;
+  const ContactSpec spec = testing::catalog_case("baseline").contact;
+  std::string fresh_side, fresh_table;
+  {
+    const CacheFolder off("off");
+    fresh_side = build_elastic_contact(spec)->to_bytes();
+    fresh_table = to_bytes(build_contact_table(spec));
+  }
+  const CacheFolder cache((dir / "cache").string());
+  build_elastic_contact(spec);
+  build_contact_table(spec);
+  ASSERT_EQ(entries(dir / "cache").size(), 2u);
+  EXPECT_EQ(build_elastic_contact(spec)->to_bytes(), fresh_side);
+  EXPECT_EQ(to_bytes(build_contact_table(spec)), fresh_table);
+  EXPECT_EQ(WheelRailSide::from_bytes(fresh_side.substr(0, fresh_side.size() / 2)), nullptr);
+}
+
+}  // namespace
+}  // namespace truckopt
