@@ -33,13 +33,33 @@ void differences(double k, double& k_minus_e, double& e_over_k2_minus_k, double&
 }
 
 Ellipse solve_ellipse(double rho) {
-  // B/A = (E/k^2 - K)/(K - E) falls from infinity at k -> 0 to 1 at k = 1: bisect on ln k.
-  double lo = std::log(1e-7), hi = 0.0;
-  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-    const double mid = 0.5 * (lo + hi);
+  // B/A = (E/k^2 - K)/(K - E) falls smoothly from infinity at k -> 0 to 1 at k = 1: its
+  // logarithm against ln k is found by regula falsi (Illinois), a few passes where the
+  // bisection took fifty (the Hertz table's 1,800 solutions were 30 ms of every start).
+  auto excess = [&](double x) {
     double kme, ekk, K;
-    differences(std::exp(mid), kme, ekk, K);
-    (ekk / kme > rho ? lo : hi) = mid;
+    differences(std::exp(x), kme, ekk, K);
+    return std::log(ekk / kme) - std::log(rho);
+  };
+  double lo = std::log(1e-7), hi = 0.0, f_lo = excess(lo), f_hi = -std::log(rho);
+  if (f_hi == 0.0) lo = hi;  // a circle
+  int replaced = 0;          // +1: hi replaced last, -1: lo
+  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+    double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double f = excess(x);
+    if (f > 0.0) {  // ratio above rho: k still too small
+      lo = x;
+      f_lo = f;
+      if (replaced == -1) f_hi *= 0.5;
+      replaced = -1;
+    } else {
+      hi = x;
+      f_hi = f;
+      if (replaced == 1) f_lo *= 0.5;
+      replaced = 1;
+    }
+    if (std::abs(f) < 1e-15) lo = hi = x;
   }
   const double k = std::exp(0.5 * (lo + hi));
   double kme, ekk, K;
