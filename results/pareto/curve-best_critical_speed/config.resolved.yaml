@@ -25,15 +25,16 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459405.798
+    longitudinal_stiffness: 1459392.384
     longitudinal_damping: 0
-    lateral_stiffness: 427694193.5
+    lateral_stiffness: 574203022.3
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1464835.82
-    bending_stiffness: 13570.3391
+    shear_stiffness: 1460250.393
+    bending_stiffness: 13561.37266
   secondary:
     type: viscous
+    wedge_damping: constant
     lateral_stiffness: 350253.6705
     vertical_stiffness: 3879059.401
     warp_stiffness: 5438185.791
@@ -104,6 +105,9 @@ model:
   load_transfer: quasi_static
 stability:
   linearisation_profile: table_slopes
+  speed_low: 5
+  speed_high: 60
+  scan_points: 12
   conicity_amplitude: 0.003
   friction_velocity: 0.05
   friction_angular_velocity: 0.01

@@ -25,15 +25,16 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459427.467
+    longitudinal_stiffness: 1459406.345
     longitudinal_damping: 0
-    lateral_stiffness: 1461369.029
+    lateral_stiffness: 1532222.959
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1459484.108
-    bending_stiffness: 13559.1489
+    shear_stiffness: 1460397.748
+    bending_stiffness: 13569.15698
   secondary:
     type: viscous
+    wedge_damping: constant
     lateral_stiffness: 350253.6705
     vertical_stiffness: 3879059.401
     warp_stiffness: 5438185.791
@@ -104,6 +105,9 @@ model:
   load_transfer: quasi_static
 stability:
   linearisation_profile: table_slopes
+  speed_low: 5
+  speed_high: 60
+  scan_points: 12
   conicity_amplitude: 0.003
   friction_velocity: 0.05
   friction_angular_velocity: 0.01

@@ -34,6 +34,7 @@ vehicle:
     bending_stiffness: 0
   secondary:
     type: viscous
+    wedge_damping: constant
     lateral_stiffness: 350253.6705
     vertical_stiffness: 3879059.401
     warp_stiffness: 5438185.791
@@ -104,6 +105,9 @@ model:
   load_transfer: quasi_static
 stability:
   linearisation_profile: table_slopes
+  speed_low: 5
+  speed_high: 60
+  scan_points: 12
   conicity_amplitude: 0.003
   friction_velocity: 0.05
   friction_angular_velocity: 0.01

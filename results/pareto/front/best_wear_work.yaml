@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459427.4673257128
+    longitudinal_stiffness: 1459406.3446770785
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 1461369.029494358
+    lateral_stiffness: 1532222.9594990783
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459484.107777772
-    bending_stiffness: 13559.148895212642
+    shear_stiffness: 1460397.7481212975
+    bending_stiffness: 13569.156978948629
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

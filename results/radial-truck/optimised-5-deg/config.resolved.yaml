@@ -27,13 +27,14 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 1526637.612
+    lateral_stiffness: 421650936.5
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1525642.716
-    bending_stiffness: 71991.03245
+    shear_stiffness: 1459390.294
+    bending_stiffness: 25651.83097
   secondary:
     type: viscous
+    wedge_damping: constant
     lateral_stiffness: 350253.6705
     vertical_stiffness: 3879059.401
     warp_stiffness: 5438185.791
@@ -104,6 +105,9 @@ model:
   load_transfer: quasi_static
 stability:
   linearisation_profile: table_slopes
+  speed_low: 5
+  speed_high: 60
+  scan_points: 12
   conicity_amplitude: 0.003
   friction_velocity: 0.05
   friction_angular_velocity: 0.01
