@@ -7,6 +7,8 @@
 
 #include "input/catalog.hpp"
 #include "input/case_reader.hpp"
+#include "critical_speed.hpp"
+#include "curving.hpp"
 #include "evaluator.hpp"
 #include "analysis/simulation.hpp"
 #include "input/study.hpp"
@@ -121,8 +123,41 @@ BENCHMARK_CAPTURE(curve_entry, rk4_thesis_1ms, IntegratorKind::rk4_thesis, 1e-3,
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(curve_entry, adaptive_dp54, IntegratorKind::adaptive, 0.0, true)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(curve_entry, rk4_0_75ms_elastic, IntegratorKind::rk4, 0.75e-3, false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(curve_entry, bdf_rigid_table, IntegratorKind::bdf, 0.0, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(curve_entry, bdf_elastic, IntegratorKind::bdf, 0.0, false)->Unit(benchmark::kMillisecond);
+
+// One evaluation of the Pareto study (results/pareto): the radial car's 2.5 degree curve
+// entry as the optimiser runs it (observed at the integrator's steps) or on the case's
+// 1 ms output grid (the evaluation before issue 19), and its linear critical speed.
+void BM_RadialCurveEntry(benchmark::State& state, bool grid) {
+  static const CurveEntryCase c = read_case(parse_yaml(catalog_yaml("radial"), "radial"), "radial");
+  const FreightCar car = c.make_car();
+  Workspace ws = car.make_workspace();
+  const State x0 = car.centred_equilibrium(ws);
+  SimulationOptions o = c.simulation;
+  o.output_grid = grid;
+  CurvingRun r;
+  for (auto _ : state) benchmark::DoNotOptimize((r = run_curving(car, x0, o)).curving.total_wear_work);
+  state.counters["rhs"] = static_cast<double>(r.simulation.stats.rhs_evaluations);
+  state.counters["steps"] = static_cast<double>(r.simulation.stats.accepted_steps);
+}
+BENCHMARK_CAPTURE(BM_RadialCurveEntry, steps, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RadialCurveEntry, grid_1ms, true)->Unit(benchmark::kMillisecond);
+
+void BM_RadialCriticalSpeed(benchmark::State& state) {
+  static const CurveEntryCase c = read_case(parse_yaml(catalog_yaml("radial"), "radial"), "radial");
+  const ContactTable table(c.contact_table, c.contact.flange_contact_angle);
+  const VehicleParams p = with_table_creep(c.vehicle, table, c.elastic_contact.get());
+  double v = 0.0;
+  for (auto _ : state) {
+    v = critical_speed(p, table, c.stability).speed;
+    benchmark::DoNotOptimize(v);
+  }
+  state.counters["speed_mps"] = v;
+}
+BENCHMARK(BM_RadialCriticalSpeed)->Unit(benchmark::kMillisecond);
 
 // 64 designs of the baseline (primary stiffnesses and interaxle shear varied) through
 // the full curve entry with the case's own integrator.

@@ -69,18 +69,22 @@ void WheelRailSide::build() {
     for (int j = 0; j <= 2 * half; ++j)
       minima[k * (2 * half + 1) + j] = scan(options_.table_step * (j - half), roll_at(k));
   rows_.assign(static_cast<std::size_t>(shifts_) * rolls_, Row{});
+  seeds_.clear();
   for (int k = 0; k < rolls_; ++k)
     for (int j = 0; j < shifts_; ++j) {
       Row& row = rows_[static_cast<std::size_t>(k) * shifts_ + j];
+      row.offset = static_cast<std::uint32_t>(seeds_.size());
       for (int dk = 0; dk < 2; ++dk)
         for (int dj = 0; dj < 2; ++dj)
           for (const PatchGeometry& p : minima[(k + dk) * (2 * half + 1) + j + dj]) {
-            const bool known = std::any_of(row.seed.begin(), row.seed.begin() + row.count, [&](const Seed& s) {
+            const bool known = std::any_of(seeds_.begin() + row.offset, seeds_.end(), [&](const Seed& s) {
               return std::abs(s.wheel_y - p.wheel_y) < 2.0 * options_.table_step;
             });
             const double shift = options_.table_step * (j + dj - half);
-            if (!known && row.count < static_cast<int>(row.seed.size()))
-              row.seed[row.count++] = {p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk), shift, p.per_shift, p.per_roll};
+            if (!known && row.count < kMaxSeeds) {
+              seeds_.push_back({p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk), shift, p.per_shift, p.per_roll});
+              ++row.count;
+            }
           }
     }
 }
@@ -281,11 +285,12 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
   // Rolls beyond the table take its last nodes' seeds (and the local search behind them).
   const double v = std::clamp(roll / options_.roll_step + 0.5 * rolls_, 0.0, rolls_ - 1e-9);
   const Row& row = rows_[static_cast<std::size_t>(v) * shifts_ + static_cast<std::size_t>(u)];
+  const Seed* seeds = seeds_.data() + row.offset;
   // The seeds' gaps at this roll, to first order; far-away minima carry no load.
   auto estimate = [&](const Seed& seed) { return seed.gap + seed.gap_roll * (roll - seed.roll); };
   const double c = std::cos(roll), s = std::sin(roll);
   double lowest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < row.count; ++k) lowest = std::min(lowest, estimate(row.seed[k]));
+  for (int k = 0; k < row.count; ++k) lowest = std::min(lowest, estimate(seeds[k]));
   // Seeds whose Newton iteration failed although they may carry load: searched for below.
   std::array<double, 12> lost{};
   int lost_count = 0;
@@ -295,7 +300,7 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
   std::array<double, 12> path_lo{}, path_hi{};
   int paths = 0;
   for (int k = 0; k < row.count; ++k) {
-    const Seed& seed = row.seed[k];
+    const Seed& seed = seeds[k];
     if (estimate(seed) > lowest + options_.gap_window) continue;
     // The seed carried to this shift and roll (at most `reach`: near a minimum's end its
     // rates grow without bound).
@@ -339,17 +344,13 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
 namespace truckopt {
 
 std::string WheelRailSide::to_bytes() const {
-  static_assert(std::is_trivially_copyable_v<ElasticContactOptions> && std::is_trivially_copyable_v<Row>);
+  static_assert(std::is_trivially_copyable_v<ElasticContactOptions> && std::is_trivially_copyable_v<Seed>);
   ByteWriter out;
   out.put(options_);
   wheel_.write(out);
   rail_.write(out);
-  // Each row's seeds in use only: most rows hold two or three of their twelve places.
-  out.put(static_cast<std::uint64_t>(rows_.size()));
-  for (const Row& row : rows_) {
-    out.put(row.count);
-    for (int k = 0; k < row.count; ++k) out.put(row.seed[static_cast<std::size_t>(k)]);
-  }
+  out.put(rows_);
+  out.put(seeds_);
   out.put(shifts_);
   out.put(rolls_);
   out.put(flange_tip_);
@@ -359,22 +360,14 @@ std::string WheelRailSide::to_bytes() const {
 std::shared_ptr<const WheelRailSide> WheelRailSide::from_bytes(const std::string& bytes) {
   std::shared_ptr<WheelRailSide> side(new WheelRailSide);
   ByteReader in(bytes);
-  auto read_rows = [&] {
-    std::uint64_t n = 0;
-    if (!in.get(n) || n > bytes.size()) return false;
-    side->rows_.resize(n);
-    for (Row& row : side->rows_) {
-      if (!in.get(row.count) || row.count < 0 || row.count > static_cast<int>(row.seed.size())) return false;
-      for (int k = 0; k < row.count; ++k)
-        if (!in.get(row.seed[static_cast<std::size_t>(k)])) return false;
-    }
-    return true;
-  };
-  const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) && read_rows() &&
-                    in.get(side->shifts_) && in.get(side->rolls_) && in.get(side->flange_tip_);
+  const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) && in.get(side->rows_) &&
+                    in.get(side->seeds_) && in.get(side->shifts_) && in.get(side->rolls_) && in.get(side->flange_tip_);
   if (!read || !in.done() || side->shifts_ < 1 || side->rolls_ < 1 ||
       side->rows_.size() != static_cast<std::size_t>(side->shifts_) * static_cast<std::size_t>(side->rolls_))
     return nullptr;
+  for (const Row& row : side->rows_)  // every row's seeds inside the table
+    if (row.count < 0 || row.count > kMaxSeeds || row.offset + static_cast<std::size_t>(row.count) > side->seeds_.size())
+      return nullptr;
   return side;
 }
 

@@ -21,6 +21,7 @@
 
 #include <memory>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -123,10 +124,13 @@ class WheelRailSide {
     double wheel_y, gap, gap_roll, roll, shift;  // at the table node
     double per_shift, per_roll;                  // d wheel_y / d shift, d wheel_y / d roll
   };
+  // A row's seeds: seeds_[offset, offset + count), at most kMaxSeeds (rows hold two or
+  // three on the whole, so they are packed: the table is 1 MB, not 6.6).
   struct Row {
-    int count = 0;
-    std::array<Seed, 12> seed{};
+    std::uint32_t offset = 0;
+    std::int32_t count = 0;
   };
+  static constexpr int kMaxSeeds = 12;
   void build();
   // The gap and its first two derivatives in y_w at wheel point y_w (c, s: the roll's
   // cosine and sine); false when the point meets no rail data.
@@ -151,6 +155,7 @@ class WheelRailSide {
   UniformCurve wheel_, rail_;
   // rows_[k * shifts_ + j] holds the minima at shifts j, j + 1 and rolls k, k + 1.
   std::vector<Row> rows_;
+  std::vector<Seed> seeds_;
   int shifts_ = 0, rolls_ = 0;
   double flange_tip_ = 0.0;
 };
