@@ -167,15 +167,18 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
   std::exception_ptr dispatch_error;
   std::thread dispatcher([&] {
     try {
-      for (int released = 0; released < MpiSession::size() - 1;) {
+      // Done when every other rank has been told the queue is empty and every design
+      // handed out has come back (a rank asks for its next designs before it runs these).
+      std::size_t outstanding = 0;
+      for (int released = 0; released < MpiSession::size() - 1 || outstanding > 0;) {
         // Polled with a nap, not a blocking probe: Open MPI's blocking calls spin, and this
-        // thread shares rank 0's cores with its evaluations. A request waits 0.1 ms at most,
-        // against an evaluation's ten.
+        // thread shares rank 0's cores with its evaluations. The naps cost no rank any
+        // waiting: each has its next designs asked for before it needs them.
         MPI_Status status;
         int pending = 0;
         PMPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
         if (!pending) {
-          std::this_thread::sleep_for(std::chrono::microseconds(100));
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
         int bytes = 0;
@@ -190,7 +193,8 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
           const std::vector<std::uint64_t> work = queue.take(static_cast<std::size_t>(wanted));
           PMPI_Send(work.data(), static_cast<int>(work.size()), MPI_UINT64_T, status.MPI_SOURCE, kWorkTag,
                     MPI_COMM_WORLD);
-          if (work.empty()) ++released;  // its results all came before this request
+          if (work.empty()) ++released;
+          outstanding += work.size();
           continue;
         }
         Evaluation e;
@@ -198,6 +202,7 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
         if (i >= xs.size()) throw std::runtime_error("mpi: a result for a design not asked");
         e.x = xs[i];
         record(i, e);
+        --outstanding;
       }
     } catch (...) {
       dispatch_error = std::current_exception();
@@ -220,9 +225,12 @@ void serve_evaluations(const Problem& inner, int threads) {
     broadcast_header(h);
     if (h.count == 0) return;
     const std::vector<std::vector<double>> xs = receive_batch(h);
-    for (;;) {  // ask for as many designs as this rank has threads, until none are left
-      const std::uint64_t wanted = static_cast<std::uint64_t>(std::max(1, threads));
-      PMPI_Send(&wanted, static_cast<int>(sizeof wanted), MPI_CHAR, 0, kRequestTag, MPI_COMM_WORLD);
+    // As many designs at a time as this rank has threads, the next ones asked for before
+    // these run, so that none waits for rank 0's answer; until none are left.
+    const std::uint64_t wanted = static_cast<std::uint64_t>(std::max(1, threads));
+    auto ask = [&] { PMPI_Send(&wanted, static_cast<int>(sizeof wanted), MPI_CHAR, 0, kRequestTag, MPI_COMM_WORLD); };
+    ask();
+    for (;;) {
       MPI_Status status;
       PMPI_Probe(0, kWorkTag, MPI_COMM_WORLD, &status);
       int count = 0;
@@ -232,6 +240,7 @@ void serve_evaluations(const Problem& inner, int threads) {
       if (work.empty()) break;
       for (std::uint64_t i : work)
         if (i >= xs.size()) throw std::runtime_error("mpi: work for a design not in the batch");
+      ask();
       run_designs(inner, xs, work, [](std::size_t i, const Evaluation& e) {
         const std::string m = encode(i, e);
         PMPI_Send(m.data(), static_cast<int>(m.size()), MPI_CHAR, 0, kResultTag, MPI_COMM_WORLD);
