@@ -7,7 +7,6 @@
 
 #include "input/catalog.hpp"
 #include "input/case_reader.hpp"
-#include "critical_speed.hpp"
 #include "curving.hpp"
 #include "evaluator.hpp"
 #include "analysis/simulation.hpp"
@@ -130,7 +129,8 @@ BENCHMARK_CAPTURE(curve_entry, bdf_elastic, IntegratorKind::bdf, 0.0, false)->Un
 
 // One evaluation of the Pareto study (results/pareto): the radial car's 2.5 degree curve
 // entry as the optimiser runs it (observed at the integrator's steps) or on the case's
-// 1 ms output grid (the evaluation before issue 19), and its linear critical speed.
+// 1 ms output grid (the evaluation before issue 19); its critical speed is
+// truckopt_stability_bench's BM_LinearCriticalSpeed_Radial.
 void BM_RadialCurveEntry(benchmark::State& state, bool grid) {
   static const CurveEntryCase c = read_case(parse_yaml(catalog_yaml("radial"), "radial"), "radial");
   const FreightCar car = c.make_car();
@@ -145,19 +145,6 @@ void BM_RadialCurveEntry(benchmark::State& state, bool grid) {
 }
 BENCHMARK_CAPTURE(BM_RadialCurveEntry, steps, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RadialCurveEntry, grid_1ms, true)->Unit(benchmark::kMillisecond);
-
-void BM_RadialCriticalSpeed(benchmark::State& state) {
-  static const CurveEntryCase c = read_case(parse_yaml(catalog_yaml("radial"), "radial"), "radial");
-  const ContactTable table(c.contact_table, c.contact.flange_contact_angle);
-  const VehicleParams p = with_table_creep(c.vehicle, table, c.elastic_contact.get());
-  double v = 0.0;
-  for (auto _ : state) {
-    v = critical_speed(p, table, c.stability).speed;
-    benchmark::DoNotOptimize(v);
-  }
-  state.counters["speed_mps"] = v;
-}
-BENCHMARK(BM_RadialCriticalSpeed)->Unit(benchmark::kMillisecond);
 
 // 64 designs of the baseline (primary stiffnesses and interaxle shear varied) through
 // the full curve entry with the case's own integrator.

@@ -20,15 +20,6 @@
 namespace truckopt {
 namespace {
 
-bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool better = false;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k] > b[k]) return false;
-    better = better || a[k] < b[k];
-  }
-  return better;
-}
-
 double pagmo_hypervolume(const std::vector<std::vector<double>>& f, const std::vector<double>& reference) {
   std::vector<pagmo::vector_double> inside;
   for (const std::vector<double>& p : f) {

@@ -29,8 +29,6 @@ std::string to_string(MultiObjectiveAlgorithm a) {
   return "?";
 }
 
-namespace {
-
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   bool better = false;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -39,8 +37,6 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   }
   return better;
 }
-
-}  // namespace
 
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f) {
   std::vector<std::size_t> out;

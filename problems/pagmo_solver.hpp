@@ -59,6 +59,8 @@ ParetoFront pareto_front(const Problem& problem, const MultiObjectiveOptions& op
 // one of our problems: for checking the machinery against a known front.
 std::unique_ptr<Problem> zdt_problem(unsigned id, unsigned dimension);
 
+// Whether a is no worse than b in every objective and better in one (all minimised).
+bool dominates(const std::vector<double>& a, const std::vector<double>& b);
 // The non-dominated subset of `f` (indices, in order; duplicates keep the first).
 std::vector<std::size_t> non_dominated(const std::vector<std::vector<double>>& f);
 // The hypervolume `f` dominates up to `reference` (points outside it count nothing).
