@@ -80,6 +80,9 @@ class WorkQueue {
     }
     return out;
   }
+  // Nothing more to hand out (the batch failed here): the other ranks finish what they
+  // hold and are released.
+  void close() { next_.store(count_); }
 
  private:
   std::size_t count_;
@@ -208,12 +211,19 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
       dispatch_error = std::current_exception();
     }
   });
-  for (;;) {
-    const std::vector<std::uint64_t> work = queue.take(threads_);
-    if (work.empty()) break;
-    run_designs(inner_, xs, work, record);
+  std::exception_ptr local_error;
+  try {
+    for (;;) {
+      const std::vector<std::uint64_t> work = queue.take(threads_);
+      if (work.empty()) break;
+      run_designs(inner_, xs, work, record);
+    }
+  } catch (...) {  // the dispatcher must still release the other ranks before this leaves
+    local_error = std::current_exception();
+    queue.close();
   }
   dispatcher.join();
+  if (local_error) std::rethrow_exception(local_error);
   if (dispatch_error) std::rethrow_exception(dispatch_error);
   return out;
 }
