@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <climits>
 #include <cstdint>
 #include <cstdlib>
@@ -53,6 +54,20 @@ bool read_file(const std::string& path, std::string& out) {
   return static_cast<bool>(in.read(out.data(), size));
 }
 
+// Temporary files a killed process left (a writer renames its own within milliseconds):
+// those an hour old go.
+void remove_stale_temporaries(const std::string& folder) {
+  std::error_code ec;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::filesystem::path& p = it->path();
+    if (p.extension() != ".tmp") continue;
+    std::error_code stat_error;
+    const auto written = std::filesystem::last_write_time(p, stat_error);
+    if (!stat_error && now - written > std::chrono::hours(1)) std::filesystem::remove(p, stat_error);
+  }
+}
+
 }  // namespace
 
 std::string geometry_cache_folder() {
@@ -89,6 +104,7 @@ std::string cached_geometry(const std::string& key, const std::vector<std::strin
   const std::string payload = build();
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
+  remove_stale_temporaries(folder);
   static std::atomic<unsigned> writes{0};  // threads of one process write apart too
   const std::string temporary = entry + fmt::format(".{}.{}.tmp", getpid(), writes++);
   {

@@ -9,7 +9,8 @@
 // very executable (its path, size and modification time), since bytes of one build need not
 // suit another; the whole key is stored in the entry and compared, and a checksum guards
 // the payload. An entry that does not match is rebuilt and replaced; entries are written to
-// a temporary file and renamed, so a reader never sees half of one.
+// a temporary file and renamed, so a reader never sees half of one (a killed writer's
+// temporary file is removed by a later writer once it is an hour old).
 #pragma once
 
 #include <functional>

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,20 @@ TEST(GeometryCache, AChangedProfileFileIsANewEntry) {
   EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "1");
   std::ofstream(profile) << "0,1\n";
   EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "2");
+}
+
+TEST(GeometryCache, AKilledWritersTemporaryFileIsRemovedOnceStale) {
+  testing::TempFolder dir;
+  const CacheFolder cache((dir / "cache").string());
+  std::filesystem::create_directories(dir / "cache");
+  const std::filesystem::path stale = dir / "cache" / "0123456789abcdef.bin.77.0.tmp";
+  const std::filesystem::path recent = dir / "cache" / "0123456789abcdef.bin.78.0.tmp";
+  std::ofstream(stale) << "half an entry";
+  std::ofstream(recent) << "being written";
+  std::filesystem::last_write_time(stale, std::filesystem::file_time_type::clock::now() - std::chrono::hours(2));
+  cached_geometry("key", {}, [] { return std::string("geometry"); });
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(recent));  // perhaps another process's, still writing
 }
 
 TEST(GeometryCache, OffOrUnwritableBuildsEveryTime) {
