@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "input/case_schema.hpp"
 #include "input/config_error.hpp"
 #include "input/key_suggestion.hpp"
@@ -12,17 +14,48 @@
 
 namespace truckopt {
 
+namespace {
+
+// Counts documents and keeps the second's start: yaml-cpp 0.7's LoadAll never ends on some
+// malformed text (a line starting ", " yields empty documents without end, 5 GB in 15 s,
+// found by fuzz_case_yaml), so documents are counted by the parser, two at most.
+struct DocumentCounter : YAML::EventHandler {
+  int documents = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++documents == 2) second = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   check_text(text, source);
   try {
     // One document: a second (after '---') would be ignored silently.
-    std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark m = documents[1].Mark();
-      throw ConfigError(source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1)) +
-                        ": a second YAML document (after '---'); expected one document per file");
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    while (counter.documents < 2 && parser.HandleNextDocument(counter)) {
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    if (counter.documents > 1) {
+      const YAML::Mark& m = counter.second;
+      const std::string at = source + (m.line < 0 ? "" : ":" + std::to_string(m.line + 1));
+      // A real second document follows a '---' line; without one the parser is lost.
+      if (text.rfind("---", 0) == 0 || text.find("\n---") != std::string::npos)
+        throw ConfigError(at + ": a second YAML document starts here ('---'); expected one document per file");
+      throw ConfigError(at + ": malformed YAML: the text does not read as one document (a stray line, such as "
+                             "one starting with ','?)");
+    }
+    return counter.documents == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": malformed YAML: " + e.msg);

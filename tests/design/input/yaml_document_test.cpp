@@ -28,9 +28,23 @@ TEST(ParseYaml, ASecondDocumentIsRefusedWithItsLine) {
     parse_yaml("name: a\nrun: {speed: 1}\n---\nrun: {speed: 2}\n", "case.yaml");
     FAIL() << "a second document was ignored";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "case.yaml:4: a second YAML document (after '---'); expected one document per file");
+    EXPECT_STREQ(e.what(), "case.yaml:3: a second YAML document starts here ('---'); expected one document per file");
   }
   EXPECT_NO_THROW(parse_yaml("---\nname: a\n", "case.yaml"));  // one document, marked
+}
+
+// yaml-cpp 0.7 reads endless empty documents from a line starting ", " (fuzz_case_yaml:
+// 5 GB in 15 s through LoadAll): refused at once, naming the file.
+TEST(ParseYaml, TextThatNeverEndsAsDocumentsIsRefusedAtOnce) {
+  for (const char* text : {", all bodies centred.", "name: a\n, b\n"}) {
+    try {
+      parse_yaml(text, "case.yaml");
+      FAIL() << "accepted: " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("case.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("malformed YAML"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // A NUL ends a value for every C string function: "0.3\0 m" would read as 0.3 in SI.
