@@ -62,7 +62,6 @@ bool SimulationOptions::IsValid(std::string* why) const {
   };
   if (!(duration > 0.0)) return fail("duration must be positive");
   if (!(output_interval > 0.0)) return fail("output interval must be positive");
-  if (step_observations < 0) return fail("observations inside a step must be at least 0");
 
   if (!(rk4_step > 0.0 && thesis_off_flange_step > 0.0 && thesis_on_flange_step > 0.0))
     return fail("RK4 steps must be positive");
@@ -102,19 +101,6 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     r.samples.push_back(o);
     if (sink) sink(o);
   }
-}
-
-// The sink's observations at `count` evenly spaced points inside the last step.
-bool inside_step(const FreightCar& car, const Stepper<State>& stepper, int count, Workspace& ws,
-                 const ObservationSink& sink) {
-  const double t0 = stepper.t_old(), h = stepper.t() - t0;
-  for (int j = 1; j <= count; ++j) {
-    const double t = t0 + h * j / (count + 1);
-    Observation o;
-    if (!observe(car, t, stepper.dense(t), ws, o)) return false;
-    sink(o);
-  }
-  return true;
 }
 
 BdfOptions bdf_options(const StiffOptions& o) {
@@ -221,14 +207,9 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       step_failed(s, stepper->t());
       break;
     }
-    if (opt.output_grid) {
-      if (!sample(car, next, dt_out, stepper->t_old(), stepper->t(),
-                  [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
-        fail(from_model(ws_obs.status), ws_obs, next * dt_out);
-        break;
-      }
-    } else if (sink && !inside_step(car, *stepper, opt.step_observations, ws_obs, sink)) {
-      fail(from_model(ws_obs.status), ws_obs, stepper->t());
+    if (opt.output_grid && !sample(car, next, dt_out, stepper->t_old(), stepper->t(),
+                                   [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
+      fail(from_model(ws_obs.status), ws_obs, next * dt_out);
       break;
     }
     // The step's end, unless a grid point fell on it: for the sink always, and as the last

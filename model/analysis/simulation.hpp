@@ -44,12 +44,11 @@ struct SimulationOptions {
   double duration = 0.0;          // s
   double output_interval = 1e-3;  // s, spacing of the observation samples
   // Observations on the output grid, kept as the run's time histories (what a user
-  // reads), or, with output_grid false, only where the integration is: each accepted
-  // step's end and `step_observations` evenly spaced points of its interpolant inside it,
-  // given to the sink and not kept (an optimiser's evaluation, which needs peaks and
-  // integrals, not histories). The samples then hold the first and the last observation.
+  // reads), or, with output_grid false, only at each accepted step's end, given to the
+  // sink and not kept (an optimiser's evaluation, which needs peaks and integrals, not
+  // histories: within 0.02 % of a 1 ms grid's, bench/README.md). The samples then hold
+  // the first and the last observation.
   bool output_grid = true;
-  int step_observations = 0;  // the steps' ends carry peaks and wear work within 0.02 % (bench/README.md)
   IntegratorKind integrator = IntegratorKind::bdf;
   AdaptiveOptions adaptive;
   StiffOptions stiff;

@@ -2,6 +2,7 @@
 
 #include "contact/elastic_reference_sweep.hpp"
 #include "contact/kalker_coefficients.hpp"
+#include "illinois.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -300,35 +301,12 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
     r.mode = least_stable_mode(speeds.back());
     return r;
   }
-  // Illinois: regula falsi whose retained end's value is halved when the same end is kept
-  // twice running, so the bracket shrinks from both sides (superlinear, never leaving it).
-  // The growth rate is continuous in speed but kinks where the least stable mode changes;
-  // bracketing keeps that safe.
-  int replaced = 0;  // +1: hi replaced last, -1: lo
-  double root = 0.5 * (lo + hi);
-  for (int pass = 0; pass < 100 && hi - lo > tolerance; ++pass) {
-    root = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-    if (!(root > lo && root < hi)) root = 0.5 * (lo + hi);
-    const double g = growth(root);
-    if (g == 0.0) {
-      lo = hi = root;
-      break;
-    }
-    if (g > 0.0) {
-      hi = root;
-      g_hi = g;
-      if (replaced == 1) g_lo *= 0.5;
-      replaced = 1;
-    } else {
-      lo = root;
-      g_lo = g;
-      if (replaced == -1) g_hi *= 0.5;
-      replaced = -1;
-    }
-  }
+  // The growth rate is continuous in speed but kinks where the least stable mode changes:
+  // a bracketing method.
+  const Bracket crossing = illinois(growth, lo, hi, g_lo, g_hi, tolerance, 0.0, 100);
   r.status = LinearCriticalSpeed::Status::found;
-  r.speed = 0.5 * (lo + hi);
-  r.mode = least_stable_mode(hi);
+  r.speed = 0.5 * (crossing.lo + crossing.hi);
+  r.mode = least_stable_mode(crossing.hi);  // the unstable side
   return r;
 }
 

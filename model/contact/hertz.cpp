@@ -1,5 +1,7 @@
 #include "contact/hertz.hpp"
 
+#include "illinois.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -41,27 +43,10 @@ Ellipse solve_ellipse(double rho) {
     differences(std::exp(x), kme, ekk, K);
     return std::log(ekk / kme) - std::log(rho);
   };
-  double lo = std::log(1e-7), hi = 0.0, f_lo = excess(lo), f_hi = -std::log(rho);
-  if (f_hi == 0.0) lo = hi;  // a circle
-  int replaced = 0;          // +1: hi replaced last, -1: lo
-  for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-    double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
-    const double f = excess(x);
-    if (f > 0.0) {  // ratio above rho: k still too small
-      lo = x;
-      f_lo = f;
-      if (replaced == -1) f_hi *= 0.5;
-      replaced = -1;
-    } else {
-      hi = x;
-      f_hi = f;
-      if (replaced == 1) f_lo *= 0.5;
-      replaced = 1;
-    }
-    if (std::abs(f) < 1e-15) lo = hi = x;
-  }
-  const double k = std::exp(0.5 * (lo + hi));
+  const double lo = std::log(1e-7), hi = 0.0, f_hi = -std::log(rho);
+  // f_hi = 0: a circle.
+  const Bracket x = f_hi == 0.0 ? Bracket{hi, hi} : illinois(excess, lo, hi, excess(lo), f_hi, 1e-15, 1e-15, 200);
+  const double k = std::exp(0.5 * (x.lo + x.hi));
   double kme, ekk, K;
   differences(k, kme, ekk, K);
   return {k, kme, std::cbrt(1.0 / kme) * K};
