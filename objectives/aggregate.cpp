@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace truckopt {
 
@@ -31,6 +32,34 @@ double ks_max(const std::vector<double>& v, double rho) {
   double s = 0.0;
   for (double x : v) s += std::exp(rho * (x - g));
   return g + std::log(s) / rho;
+}
+
+double weighted_percentile(const std::vector<double>& v, const std::vector<double>& w, double percent) {
+  if (v.size() != w.size()) throw std::invalid_argument("weighted_percentile: sizes differ");
+  if (!(percent >= 0 && percent <= 100)) throw std::invalid_argument("weighted_percentile: percent outside 0..100");
+  std::vector<std::pair<double, double>> sorted;  // (value, weight), positive weights only
+  double total = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (w[i] > 0) {
+      sorted.emplace_back(v[i], w[i]);
+      total += w[i];
+    }
+  if (sorted.empty()) throw std::invalid_argument("weighted_percentile: the weights sum to zero");
+  std::sort(sorted.begin(), sorted.end());
+  const double q = percent / 100.0;
+  double below = 0.0, previous_middle = 0.0, previous_value = sorted.front().first;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const double middle = (below + 0.5 * sorted[i].second) / total;
+    if (q <= middle) {
+      if (i == 0) return sorted[i].first;
+      const double t = (q - previous_middle) / (middle - previous_middle);
+      return previous_value + t * (sorted[i].first - previous_value);
+    }
+    below += sorted[i].second;
+    previous_middle = middle;
+    previous_value = sorted[i].first;
+  }
+  return sorted.back().first;
 }
 
 }  // namespace truckopt

@@ -17,6 +17,7 @@ const char* to_string(Aggregate a) {
     case Aggregate::worst_case: return "worst_case";
     case Aggregate::ks: return "ks";
     case Aggregate::mean: return "mean";
+    case Aggregate::percentile: return "percentile";
   }
   return "?";
 }
@@ -44,6 +45,7 @@ bool CurvingProblemSetup::IsValid(std::string* why) const {
   if (!(target_speed >= 0) || !(l_over_v_limit >= 0)) return fail("a target speed or an L/V limit below zero");
   if (!(speed_penalty_weight >= 0) || !(l_over_v_penalty_weight >= 0)) return fail("a penalty weight below zero");
   if (!(ks_rho > 0)) return fail("the KS aggregate needs rho > 0");
+  if (!(percentile >= 0 && percentile <= 100)) return fail("a percentile outside 0 to 100");
   if (!(failure_value > 0)) return fail("the failure value must be positive");
   if (threads < 1) return fail("threads must be at least 1");
   for (const Scenario& sc : scenarios)
@@ -105,6 +107,7 @@ double CurvingProblem::aggregate(const std::vector<ScenarioResult>& runs, Curvin
     case Aggregate::mean: return weighted_mean(scaled, weights);
     case Aggregate::worst_case: return worst_case(scaled);
     case Aggregate::ks: return ks_max(scaled, s_->ks_rho);
+    case Aggregate::percentile: return weighted_percentile(scaled, weights, s_->percentile);
   }
   return s_->failure_value;
 }

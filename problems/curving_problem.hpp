@@ -30,8 +30,9 @@ enum class TradeoffObjective { critical_speed, wear_work, peak_flange_force };
 std::string to_string(TradeoffObjective o);
 // weighted_sum: sum of w_i g_i; mean: sum of w_i g_i / sum of w_i (a scenario set of
 // equally likely realisations, e.g. irregular track of several seeds); worst_case: max g_i;
-// ks: the Kreisselmeier-Steinhauser smooth maximum.
-enum class Aggregate { weighted_sum, worst_case, ks, mean };
+// percentile: the weighted percentile (aggregate.hpp), e.g. the 90th over seeds; ks: the
+// Kreisselmeier-Steinhauser smooth maximum.
+enum class Aggregate { weighted_sum, worst_case, ks, mean, percentile };
 const char* to_string(Aggregate a);  // as a study names it
 
 struct CurvingProblemSetup {
@@ -43,6 +44,7 @@ struct CurvingProblemSetup {
   CurvingMetric metric = CurvingMetric::wear_work;
   Aggregate aggregate = Aggregate::weighted_sum;
   double ks_rho = 50.0;             // for Aggregate::ks, on metrics scaled by the baseline's
+  double percentile = 90.0;         // for Aggregate::percentile, in percent
   double target_speed = 0.0;        // m/s; 0: no critical-speed term
   double speed_penalty_weight = 10.0;     // of critical_speed_penalty (penalised mode)
   std::shared_ptr<const ContactTable> stability_table;  // profile for the critical speed

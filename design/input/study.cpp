@@ -27,12 +27,21 @@ std::string column_name(TradeoffObjective o) {
 
 namespace {
 
-// `aggregate`: how one objective combines over the scenarios (curving_problem.hpp).
-Aggregate read_aggregate(Section& s) {
+// `aggregate`: how one objective combines over the scenarios (curving_problem.hpp), and
+// for a percentile its `percentile` (in percent: no default, since 50 and 95 are both
+// common and answer different questions).
+void read_aggregate(Section& s, CurvingProblemSetup& setup) {
   const std::string a = s.text_or("aggregate", "weighted_sum");
-  for (Aggregate k : {Aggregate::weighted_sum, Aggregate::mean, Aggregate::worst_case, Aggregate::ks})
-    if (a == to_string(k)) return k;
-  s.fail("aggregate", s.raw("aggregate"), "expected weighted_sum, mean, worst_case or ks");
+  bool known = false;
+  for (Aggregate k : {Aggregate::weighted_sum, Aggregate::mean, Aggregate::worst_case, Aggregate::ks,
+                      Aggregate::percentile})
+    if (a == to_string(k)) {
+      setup.aggregate = k;
+      known = true;
+    }
+  if (!known) s.fail("aggregate", s.raw("aggregate"), "expected weighted_sum, mean, worst_case, percentile or ks");
+  if (setup.aggregate == Aggregate::percentile)
+    setup.percentile = s.quantity("percentile", dim::none, Bound::range(0, 100));
 }
 
 // objectives: [critical_speed, wear_work, ...], aggregate:, pareto: {algorithm, population,
@@ -53,7 +62,7 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
       root.fail("objectives", n, "names an objective twice");
     setup.objectives.push_back(t);
   }
-  setup.aggregate = read_aggregate(root);
+  read_aggregate(root, setup);
   setup.stability_table = scenarios.front().contact;
   setup.stability_elastic = scenarios.front().model.elastic_contact;
 
@@ -254,7 +263,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
       if (metric != "wear_work" && metric != "peak_flange_force")
         obj.fail("metric", obj.raw("metric"), "expected wear_work or peak_flange_force");
       setup->metric = metric == "wear_work" ? CurvingMetric::wear_work : CurvingMetric::peak_flange_force;
-      setup->aggregate = read_aggregate(obj);
+      read_aggregate(obj, *setup);
       setup->ks_rho = obj.quantity_or("ks_rho", dim::none, Bound::positive, setup->ks_rho);
       obj.finish();
     }

@@ -20,6 +20,9 @@ std::string objective_text(const CurvingProblemSetup& s, bool constrained) {
   std::string t = fmt::format("metric: {}\naggregate: {}\nks_rho: {:.17g}\n",
                               s.metric == CurvingMetric::wear_work ? "wear_work" : "peak_flange_force",
                               to_string(s.aggregate), s.ks_rho);
+  // Only a percentile's study names its percent, so the identities of earlier studies (and
+  // the databases they resume) stay as they were.
+  if (s.aggregate == Aggregate::percentile) t += fmt::format("percentile: {:.17g}\n", s.percentile);
   t += fmt::format("target_speed_m_s: {:.17g}\nspeed_penalty_weight: {:.17g}\n", s.target_speed,
                    s.speed_penalty_weight);
   t += fmt::format("l_over_v_limit: {:.17g}\nl_over_v_penalty_weight: {:.17g}\n", s.l_over_v_limit,

@@ -105,6 +105,19 @@ TEST(StudyScenario, ASetErrorPointsAtTheStudysLine) {
             "mph, kph))");
 }
 
+// A percentile aggregate names its percent (no default: 50 and 95 answer different
+// questions), from 0 to 100.
+TEST(StudyObjective, APercentileAggregateNeedsItsPercent) {
+  const std::string head = "base: radial\nscenarios:\n  - {name: a}\n  - {name: b, set: {run.speed: 40 ft/s}}\n" + kDesign;
+  EXPECT_EQ(study_refusal(head + "objective: {aggregate: percentile, percentile: 90}\n"), "");
+  EXPECT_EQ(study_refusal(head + "objective: {aggregate: percentile}\n"),
+            ":7:12: key 'objective.percentile': missing");
+  EXPECT_EQ(study_refusal(head + "objective: {aggregate: percentile, percentile: 150}\n"),
+            ":7:48: key 'objective.percentile': must be from 0 to 100, got '150'");
+  EXPECT_EQ(study_refusal(head + "objective: {aggregate: median}\n"),
+            ":7:24: key 'objective.aggregate': expected weighted_sum, mean, worst_case, percentile or ks, got 'median'");
+}
+
 // The plausible ranges are generous: every committed study and every case under results/
 // (resolved configurations, sweep points, designs found) still reads.
 TEST(CommittedInputs, EveryStudyAndCaseUnderResultsStillReads) {
