@@ -37,6 +37,8 @@ add_library(truckopt_design
   cli/synth_command.cpp
   input/case.cpp
   input/case_reader.cpp
+  input/case_source.cpp
+  input/catalog.cpp
   input/case_schema.cpp
   input/input_limits.cpp
   input/case_writer.cpp

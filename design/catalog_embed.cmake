@@ -22,6 +22,7 @@ const char* catalog_yaml(const std::string& name) {
     if (name == e.name) return e.yaml;
   throw std::out_of_range(\"no catalog entry '\" + name + \"'\");
 }
+const char* catalog_directory() { return \"${CATALOG_DIR}\"; }
 }  // namespace truckopt
 ")
 file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)

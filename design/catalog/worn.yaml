@@ -89,8 +89,10 @@ vehicle:
 # The worn wheel on worn rail case: a wheel measured on a North American heavy-haul
 # railway after high mileage on the high (outer) rail measured at the same site (courtesy
 # of Kevin Oldknow, smoothed; CONTACT project of E.A.H. Vollebregt and J.J. Kalker,
-# Apache-2.0). The files stay in ../shared: set profiles_dir to where they are, e.g.
-# --set contact.profiles_dir=/path/to/profiles. Both rails are taken as the measured high
+# Apache-2.0). The files stay in ../shared beside the repository; profiles_dir is relative
+# to this file (design/catalog), as every path of a case is to its file, and `truckopt
+# catalog worn` prints it absolute. Elsewhere, --set contact.profiles_dir=/path/to/profiles
+# (relative to the working directory). Both rails are taken as the measured high
 # rail (the table generator places one rail profile, mirrored).
 contact:
   type: profiles
@@ -100,7 +102,7 @@ contact:
   model: elastic
   youngs_modulus: "210e9 Pa"
   poisson_ratio: 0.28
-  profiles_dir: "../shared/data/profiles"
+  profiles_dir: "../../../shared/data/profiles"
   wheel: worn_high_mileage.prw
   rail: site_b_hr.prr
   # The wheel file's origin is its flange back (its outline starts 3.9 mm further in, at

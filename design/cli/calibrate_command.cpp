@@ -12,6 +12,7 @@
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
 #include "input/input_limits.hpp"
+#include "input/case_source.hpp"
 #include "input/study.hpp"
 #include "input/trace_io.hpp"
 
@@ -22,6 +23,7 @@ struct CalibrationStudy {
   std::string name;
   YAML::Node base;
   std::string base_source;
+  std::string folder;  // the study file's
   VehicleParams car;
   std::vector<DesignVariable> parameters;
   std::vector<double> start;
@@ -45,8 +47,10 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   root.expect({"name", "base", "parameters", "scenarios", "fit", "threads"});  // the first unknown key is the error
   CalibrationStudy s;
   s.name = root.text_or("name", "calibration");
-  s.base_source = root.text("base");
-  s.base = load_case_document(s.base_source);
+  const CaseDocument base = load_case_document(root.text("base"), case_directory(path));
+  s.base_source = base.source;
+  s.base = base.root;
+  s.folder = case_directory(path);
   ContactTableCache contacts;  // the scenarios mostly share the base case's contact
   s.car = read_case(YAML::Clone(s.base), s.base_source, &contacts).vehicle;
 
@@ -224,8 +228,9 @@ int run_calibrate(const CalibrateArgs& a) {
                     {"loss_scale_sigmas", s.options.loss_scale}, {"relative_step", s.options.relative_step},
                     {"max_iterations", s.options.max_iterations}, {"threads", s.options.threads}};
     dir.write("ceres_report.txt", r.report);
-    dir.write("calibrated.yaml", case_yaml(s.base, s.first_sets, space, fitted,
-                                           "The vehicle of calibration '" + s.name + "' with its fitted values."));
+    dir.write("calibrated.yaml", case_yaml(s.base, s.base_source, s.first_sets, s.folder, space, fitted,
+                                           "The vehicle of calibration '" + s.name + "' with its fitted values.",
+                                           dir.path()));
     for (std::size_t k = 0; k < s.targets.size(); ++k) {
       const auto initial = simulated_channels(space.with_values(s.car, s.start), s.targets[k]);
       const auto best = simulated_channels(space.with_values(s.car, fitted), s.targets[k]);

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "input/case_source.hpp"
 #include "input/catalog.hpp"
 #include "input/key_suggestion.hpp"
 #include "cli/failure.hpp"
@@ -140,7 +141,8 @@ int run(int argc, char** argv) {
 
   CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
   std::string entry;
-  cat->add_option("name", entry, "case to print (baseline, coulomb, radial, worn, loaded)");
+  cat->add_option("name", entry, "case to print, its paths made absolute so the copy runs anywhere; any command "
+                                 "that takes a case file also takes the name");
 
   try {
     app.parse(argc, argv);
@@ -162,16 +164,23 @@ int run(int argc, char** argv) {
   }
   if (*cat) {
     if (entry.empty()) {
-      for (const auto& e : truckopt::catalog()) std::cout << e.name << "\n";
+      // The name and what it is, so a first user can choose without printing each.
+      std::size_t width = 0;
+      for (const auto& e : truckopt::catalog()) width = std::max(width, std::string(e.name).size());
+      for (const auto& e : truckopt::catalog())
+        std::cout << e.name << std::string(width + 2 - std::string(e.name).size(), ' ')
+                  << truckopt::catalog_description(e.name) << "\n";
       return 0;
     }
-    try {
-      std::cout << truckopt::catalog_yaml(entry);
-      return 0;
-    } catch (const std::out_of_range& e) {
-      std::cerr << "truckopt: " << e.what() << "\n";
+    if (!truckopt::is_catalog_name(entry)) {
+      std::vector<std::string> names;
+      for (const auto& e : truckopt::catalog()) names.push_back(e.name);
+      std::cerr << "truckopt: no catalog case '" << entry << "'" << truckopt::did_you_mean(entry, names)
+                << "; `truckopt catalog` lists them\n";
       return 2;
     }
+    std::cout << truckopt::catalog_text_to_copy(entry);
+    return 0;
   }
   if (*report) return truckopt::run_report(report_dir);
   if (*contact) return truckopt::run_contact(con);

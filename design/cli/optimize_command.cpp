@@ -128,7 +128,8 @@ int run_optimize(const OptimizeArgs& a) {
     io.difference_step = 1e-3;  // in the unit box: 0.1 % of each variable's range
     const OptimizeResult r = s.ipopt ? minimize_ipopt(progress, x0, io) : minimize_nlopt(progress, x0, s.solver);
     const std::vector<double> values = s.setup->space.values(r.x);
-    dir.write("best.yaml", design_yaml(s, values, "The optimised design of study '" + s.name + "' on its first scenario."));
+    dir.write("best.yaml", design_yaml(s, values, "The optimised design of study '" + s.name + "' on its first scenario.",
+                                      dir.path()));
     nlohmann::json j;
     j["tool"] = tool_version();
     j["study"] = s.name;

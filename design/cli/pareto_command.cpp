@@ -179,7 +179,8 @@ int run_pareto(const ParetoArgs& a) {
     const std::size_t kn = knee(front.f);
     j["knee"] = design_json(s, front.x[kn], front.f[kn]);
     dir.write("knee.yaml", design_yaml(s, s.setup->space.values(front.x[kn]),
-                                       "The knee of the front of study '" + s.name + "' on its first scenario."));
+                                       "The knee of the front of study '" + s.name + "' on its first scenario.",
+                                       dir.path()));
     std::string named = points_header(s) + point_row(s, "knee", front.f[kn]);
     nlohmann::json extremes = nlohmann::json::object();
     for (std::size_t k = 0; k < s.setup->objectives.size(); ++k) {
@@ -191,7 +192,8 @@ int run_pareto(const ParetoArgs& a) {
                                                 (s.setup->objectives[k] == TradeoffObjective::critical_speed
                                                      ? std::string("highest critical speed")
                                                      : "lowest " + to_string(s.setup->objectives[k])) +
-                                                ", on its first scenario."));
+                                                ", on its first scenario.",
+                                            dir.path()));
       named += point_row(s, name, front.f[i]);
     }
     j["extremes"] = extremes;

@@ -55,7 +55,7 @@ int run_simulate(const SimulateArgs& args) {
     const SimulationResult& r = run.simulation;
     const CurvingSummary& s = run.curving;
     RunDirectory dir(args.out, "simulate");
-    dir.write("config.resolved.yaml", resolved_yaml(c));
+    dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
     dir.write("version.txt", tool_version() + "\n");
     dir.write("timeseries.csv", timeseries_csv(r));
     dir.write("patches.csv", patches_csv(r));

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input/input_limits.hpp"
+#include "input/case_source.hpp"
 #include "input/catalog.hpp"
 #include "channels.hpp"
 #include "input/case_reader.hpp"
@@ -40,10 +41,9 @@ std::string SweepPoint::label() const {
 
 namespace {
 
-bool case_exists(const std::string& name) {
-  for (const CatalogEntry& e : catalog())
-    if (e.name == name) return true;
-  return std::filesystem::is_regular_file(name);
+// A catalog name, or a case file in the sweep file's folder.
+bool case_exists(const std::string& name, const std::string& sweep_file) {
+  return is_catalog_name(name) || std::filesystem::is_regular_file(resolve_path(case_directory(sweep_file), name));
 }
 
 std::string catalog_names() {
@@ -136,7 +136,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   s.source = path;
   s.name = root.text("name");
   s.base = root.text_or("base", "baseline");
-  if (root.has("base") && !case_exists(s.base))
+  if (root.has("base") && !case_exists(s.base, path))
     root.fail("base", doc["base"], "expected a catalog case (" + catalog_names() + ") or a case file");
   if (root.has("set")) {
     const YAML::Node set = root.raw("set");
@@ -158,7 +158,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
     columns.push_back(read_values(values, key));
     if (key == "base")
       for (std::size_t i = 0; i < columns.back().size(); ++i)
-        if (!case_exists(columns.back()[i]))
+        if (!case_exists(columns.back()[i], path))
           values.fail(key, doc[grid ? "grid" : "list"][key][i],
                       "expected a catalog case (" + catalog_names() + ") or a case file");
   }
@@ -240,13 +240,19 @@ std::vector<CurveEntryCase> point_cases(const Sweep& s) {
     std::string base = s.base;
     for (const auto& [key, value] : p.settings)
       if (key == "base") base = value;
-    YAML::Node doc = YAML::Clone(load_case_document(base));
+    const std::string folder = case_directory(s.source);  // where the sweep's paths start
+    const CaseDocument base_doc = load_case_document(base, folder);
+    YAML::Node doc = YAML::Clone(base_doc.root);
     const std::string source = s.source + " [" + p.label() + "]";
-    for (const std::string& o : s.fixed) apply_override(doc, o, source);
+    const auto set = [&](const std::string& key, const std::string& value) {
+      apply_override(doc, key + "=" + value, source);
+      anchor_override_paths(doc, key, folder);
+    };
+    for (const std::string& o : s.fixed) set(o.substr(0, o.find('=')), o.substr(o.find('=') + 1));
     for (const auto& [key, value] : p.settings)
-      if (key != "base") apply_override(doc, key + "=" + value, source);
+      if (key != "base") set(key, value);
     try {
-      cases.push_back(read_case(doc, source, &contacts));
+      cases.push_back(read_case_in(doc, source, case_directory(base_doc.source), &contacts));
     } catch (const ConfigError& e) {
       const auto at = s.written_at.find(e.key());  // a value the study set or swept
       if (at == s.written_at.end()) throw;
@@ -439,7 +445,7 @@ int run_sweep(const StudyArgs& args) {
     }
     dir.write("summary.json", j.dump(2) + "\n");
     for (std::size_t i = 0; i < cases.size(); ++i)
-      dir.write(fmt::format("point-{}.yaml", i + 1), resolved_yaml(cases[i]));
+      dir.write(fmt::format("point-{}.yaml", i + 1), resolved_yaml(cases[i], dir.path()));
     if (!args.no_figures && !s.plots.empty()) {
       std::vector<std::string> figures;
       const std::string script = plots_script(s, figures);

@@ -71,7 +71,7 @@ int run_synth(const SynthArgs& a) {
     RunDirectory dir(a.out, "synth");
     dir.write("traces.csv", trace_csv(t, fmt::format("synthetic: {} with {:.3g} x RMS Gaussian noise, seed {}",
                                                      c.name, a.noise, seed)));
-    dir.write("config.resolved.yaml", resolved_yaml(c));  // the truth
+    dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));  // the truth
     nlohmann::json j;
     j["tool"] = tool_version();
     j["case"] = c.name;

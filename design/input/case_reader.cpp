@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "input/case_schema.hpp"
+#include "input/case_source.hpp"
 #include "input/irregularity_reader.hpp"
 #include "input/track_reader.hpp"
 #include "input/catalog.hpp"
@@ -123,16 +124,15 @@ void read_contact(Section s, const std::string& base_dir, CurveEntryCase& cc) {
            "file serves only model rigid-table");
   read_keys(s, "contact", cc);
   if (c.type == "table") {
-    std::string f = s.text("file");
-    if (!f.empty() && f[0] != '/' && !base_dir.empty()) f = base_dir + "/" + f;
-    c.file = f;
+    c.file = resolve_path(base_dir, s.text("file"));
   } else if (c.type == "new_freight_wheel") {
     read_keys(s, "contact.new_freight_wheel", cc);
     read_keys(s, "contact.grid", cc);
     if (!(c.flange_angle < 1.5))
       s.fail("flange_angle", s.raw("flange_angle"), "must be below 86 degrees");
   } else if (c.type == "profiles") {
-    c.profiles_dir = s.text_or("profiles_dir", "");
+    // Without a profiles_dir the profiles are in the case file's folder.
+    c.profiles_dir = resolve_path(base_dir, s.text_or("profiles_dir", base_dir.empty() ? "" : "."));
     c.wheel_file = s.text("wheel");
     c.rail_file = s.text("rail");
     c.rail_gauge_side = s.text_or("rail_gauge_side", c.rail_gauge_side);
@@ -251,10 +251,12 @@ void read_speed(Section& run, double curvature, const std::optional<double>& sup
 }  // namespace
 
 CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source, ContactTableCache* cache) {
+  return read_case_in(root_node, source, case_directory(source), cache);
+}
+
+CurveEntryCase read_case_in(const YAML::Node& root_node, const std::string& source, const std::string& base_dir,
+                            ContactTableCache* cache) {
   CurveEntryCase c;
-  std::string base_dir;
-  const auto slash = source.find_last_of('/');
-  if (slash != std::string::npos) base_dir = source.substr(0, slash);
   Section root(root_node, "", source);
   root.expect(case_section_keys(""));
   c.name = root.text_or("name", "curve entry");
@@ -347,10 +349,14 @@ CurveEntryCase read_case(const YAML::Node& root_node, const std::string& source,
 }
 
 CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides) {
-  const std::string source = file.empty() ? "<embedded baseline>" : file;
-  YAML::Node root = file.empty() ? parse_yaml(catalog_yaml("baseline"), source) : load_yaml_file(file);
-  for (const std::string& o : overrides) apply_override(root, o, source);
-  return read_case(root, source);
+  CaseDocument doc = file.empty() ? CaseDocument{parse_yaml(catalog_yaml("baseline"), "<embedded baseline>"),
+                                                 "<embedded baseline>"}
+                                  : load_case_document(file);
+  for (const std::string& o : overrides) {
+    apply_override(doc.root, o, doc.source);
+    anchor_override_paths(doc.root, o.substr(0, o.find('=')), "");  // typed in the working directory
+  }
+  return read_case(doc.root, doc.source);
 }
 
 }  // namespace truckopt

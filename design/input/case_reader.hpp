@@ -17,12 +17,16 @@
 
 namespace truckopt {
 
-// Reads a case document. `source` names it in messages and locates relative table files.
-// A command that reads many cases passes one `cache` to all of them (contact_source.hpp);
-// without one, the contact table is built afresh.
+// Reads a case document. `source` names it in messages; its relative paths start in
+// case_directory(source) (case_source.hpp), or in `directory`. A command that reads many
+// cases passes one `cache` to all of them (contact_source.hpp); without one, the contact
+// table is built afresh.
 CurveEntryCase read_case(const YAML::Node& root, const std::string& source, ContactTableCache* cache = nullptr);
+CurveEntryCase read_case_in(const YAML::Node& root, const std::string& source, const std::string& directory,
+                            ContactTableCache* cache = nullptr);
 
-// A case from the command line: FILE (empty: the embedded baseline) with --set overrides.
+// A case from the command line: FILE, a catalog name or empty (the embedded baseline), with
+// --set overrides, whose paths are relative to the working directory.
 CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides);
 
 }  // namespace truckopt

@@ -1,5 +1,7 @@
 #include "input/case_writer.hpp"
 
+#include "input/case_source.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include "input/case_schema.hpp"
@@ -38,16 +40,17 @@ void write_vehicle(YAML::Emitter& e, const VehicleParams& p) {
   e << YAML::EndMap;
 }
 
-void write_contact(YAML::Emitter& e, const CurveEntryCase& c) {
+void write_contact(YAML::Emitter& e, const CurveEntryCase& c, const std::optional<std::string>& folder) {
   const ContactSpec& cs = c.contact;
+  const auto path = [&](const std::string& p) { return folder ? path_from(*folder, p) : p; };
   e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "type" << YAML::Value << cs.type;
   e << YAML::Key << "model" << YAML::Value << cs.model;
   write_keys(e, "contact", c);
   if (cs.type == "table") {
-    e << YAML::Key << "file" << YAML::Value << cs.file;
+    e << YAML::Key << "file" << YAML::Value << path(cs.file);
   } else if (cs.type == "profiles") {
-    e << YAML::Key << "profiles_dir" << YAML::Value << cs.profiles_dir;
+    e << YAML::Key << "profiles_dir" << YAML::Value << path(cs.profiles_dir.empty() ? "." : cs.profiles_dir);
     e << YAML::Key << "wheel" << YAML::Value << cs.wheel_file;
     e << YAML::Key << "rail" << YAML::Value << cs.rail_file;
     e << YAML::Key << "rail_gauge_side" << YAML::Value << cs.rail_gauge_side;
@@ -101,14 +104,14 @@ void write_irregularity(YAML::Emitter& e, const IrregularitySamples& s) {
 
 }  // namespace
 
-std::string resolved_yaml(const CurveEntryCase& c) {
+std::string resolved_yaml(const CurveEntryCase& c, const std::optional<std::string>& folder) {
   YAML::Emitter e;
   e.SetDoublePrecision(10);
   e << YAML::Comment("Every parameter of this run, in SI units; this file can be run again.");
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << c.name;
   write_vehicle(e, c.vehicle);
-  write_contact(e, c);
+  write_contact(e, c, folder);
 
   e << YAML::Key << "track" << YAML::Value << YAML::BeginMap;
   if (c.route) {

@@ -4,12 +4,16 @@
 // the 10 significant digits written).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "input/case.hpp"
 
 namespace truckopt {
 
-std::string resolved_yaml(const CurveEntryCase& c);
+// With `folder` (the one the file is written in), its paths are relative to it, so that the
+// run folder can move with the data beside it; without, as the case holds them (relative to
+// the working directory, or absolute).
+std::string resolved_yaml(const CurveEntryCase& c, const std::optional<std::string>& folder = std::nullopt);
 
 }  // namespace truckopt

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "input/case_source.hpp"
 #include "input/config_error.hpp"
 #include "input/track_geometry_io.hpp"
 #include "track_perturbations.hpp"
@@ -32,8 +33,7 @@ IrregularityChannel read_channel(Section& s, const char* key, const YAML::Node& 
 }
 
 IrregularitySamples read_file(Section& s, const std::string& base_dir) {
-  std::string path = s.text("file");
-  if (!path.empty() && path[0] != '/' && !base_dir.empty()) path = base_dir + "/" + path;
+  const std::string path = resolve_path(base_dir, s.text("file"));
   GeometryConventions c;
   c.lateral_positive_left = s.choice("lateral_positive", {"left", "right"}, "left") == "left";
   c.cross_level_positive_left_high = s.choice("cross_level_positive", {"left_high", "right_high"}, "left_high") == "left_high";

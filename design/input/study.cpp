@@ -4,17 +4,12 @@
 #include <fmt/format.h>
 
 #include "input/case_schema.hpp"
+#include "input/case_source.hpp"
 #include "input/catalog.hpp"
 #include "mpi_evaluation.hpp"
 #include "input/yaml_section.hpp"
 
 namespace truckopt {
-
-YAML::Node load_case_document(const std::string& name) {
-  for (const CatalogEntry& e : catalog())
-    if (name == e.name) return parse_yaml(catalog_yaml(name), name);
-  return load_yaml_file(name);
-}
 
 std::string column_name(TradeoffObjective o) {
   switch (o) {
@@ -72,7 +67,8 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
     for (std::size_t i = 0; i < m.size(); ++i) {
       Section c(m[i], "marked[" + std::to_string(i) + "]", path);
       const std::string base = c.text("base");
-      s.marked.push_back({c.text_or("name", base), read_case(load_case_document(base), base, &contacts).vehicle});
+      const CaseDocument doc = load_case_document(base, case_directory(path));
+      s.marked.push_back({c.text_or("name", base), read_case(doc.root, doc.source, &contacts).vehicle});
       c.finish();
     }
   }
@@ -164,10 +160,14 @@ CurveEntryCase read_scenario_case(Section& sc, const YAML::Node& base, const std
   YAML::Node doc = YAML::Clone(base);
   std::string source = base_source;
   if (sc.has("base")) {
-    source = sc.text("base");
-    doc = load_case_document(source);
+    CaseDocument other = load_case_document(sc.text("base"), case_directory(path));
+    doc = other.root;
+    source = other.source;
   }
-  for (const std::string& o : sets) apply_override(doc, o, path);
+  for (const std::string& o : sets) {
+    apply_override(doc, o, path);
+    anchor_override_paths(doc, o.substr(0, o.find('=')), case_directory(path));  // written in the study
+  }
   try {
     return read_case(doc, source, cache);
   } catch (const ConfigError& e) {
@@ -212,9 +212,10 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   root.expect(keys);
   Study s;
   s.name = root.text_or("name", "study");
-  const std::string base = root.text("base");
-  s.base_source = base;
-  s.base = load_case_document(base);
+  const CaseDocument base = load_case_document(root.text("base"), case_directory(path));
+  s.base_source = base.source;
+  s.base = base.root;
+  s.folder = case_directory(path);
   ContactTableCache contacts;  // the scenarios mostly share the base case's contact
   const CurveEntryCase base_case = read_case(YAML::Clone(s.base), s.base_source, &contacts);
 
@@ -323,17 +324,28 @@ int serve_study(const std::string& path, const std::vector<std::string>& overrid
   }
 }
 
-std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment) {
-  return case_yaml(s.base, s.scenario_overrides.front().second, s.setup->space, values, comment);
+std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment,
+                        const std::string& out_dir) {
+  return case_yaml(s.base, s.base_source, s.scenario_overrides.front().second, s.folder, s.setup->space, values,
+                   comment, out_dir);
 }
 
-std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
-                      const std::vector<double>& values, const std::string& comment) {
+std::string case_yaml(const YAML::Node& base, const std::string& base_source, const std::vector<std::string>& overrides,
+                      const std::string& overrides_dir, const DesignSpace& space, const std::vector<double>& values,
+                      const std::string& comment, const std::string& out_dir) {
   YAML::Node doc = YAML::Clone(base);
-  for (const std::string& o : overrides) apply_override(doc, o, "study");
+  for (const std::string& o : overrides) {
+    apply_override(doc, o, "study");
+    anchor_override_paths(doc, o.substr(0, o.find('=')), overrides_dir);
+  }
   const auto& vars = space.variables();
-  for (std::size_t i = 0; i < vars.size(); ++i)
-    apply_override(doc, vars[i].path + "=" + fmt::format("{:.17g}", values[i]), "study");
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    // With its unit, beside the base case's own units (often US customary).
+    const Dimension d = vars[i].parameter ? vars[i].parameter->dimension : dim::none;
+    const std::string unit = d == dim::none ? "" : " " + si_unit(d);
+    apply_override(doc, vars[i].path + "=" + fmt::format("{:.17g}{}", values[i], unit), "study");
+  }
+  move_case_paths(doc, case_directory(base_source), out_dir);
   YAML::Emitter e;
   e << YAML::Comment(comment);
   e << doc;

@@ -23,7 +23,8 @@ enum class StudyKind { optimize, pareto };
 struct Study {
   std::string name;
   YAML::Node base;  // the base case document
-  std::string base_source;
+  std::string base_source;  // its catalog name or path (case_source.hpp)
+  std::string folder;       // the study file's, where its `set:` paths start
   std::vector<std::pair<std::string, std::vector<std::string>>> scenario_overrides;
   std::shared_ptr<CurvingProblemSetup> setup;
   bool constrained = false;
@@ -40,8 +41,6 @@ struct Study {
 };
 
 // The pieces every study format shares (optimize, pareto, calibrate):
-// A case document: a catalog entry by name, or a YAML file.
-YAML::Node load_case_document(const std::string& name);
 // A design variable {name, path, lower, upper, scale} on `base`'s vehicle; bounds outside
 // the parameter's physical domain (vehicle_parameters.hpp) are refused.
 DesignVariable read_design_variable(Section& v, const VehicleParams& base, const std::string& default_scale);
@@ -55,16 +54,20 @@ Scenario make_scenario(const std::string& name, const CurveEntryCase& c);
 // adds it: two scenarios or design variables of one name would share their results.
 void refuse_duplicate(Section& s, const std::string& key, const std::string& name,
                       std::vector<std::string>& seen, const std::string& what);
-// `base` with `overrides` and `values` set on `space`'s variables, as case YAML.
-std::string case_yaml(const YAML::Node& base, const std::vector<std::string>& overrides, const DesignSpace& space,
-                      const std::vector<double>& values, const std::string& comment);
+// `base` (read from `base_source`) with `overrides` (written in the folder `overrides_dir`)
+// and `values` set on `space`'s variables, each with its SI unit, as case YAML to be
+// written into `out_dir`: its paths lead there from that folder.
+std::string case_yaml(const YAML::Node& base, const std::string& base_source, const std::vector<std::string>& overrides,
+                      const std::string& overrides_dir, const DesignSpace& space, const std::vector<double>& values,
+                      const std::string& comment, const std::string& out_dir);
 
 // Throws ConfigError naming file, line and key.
 Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind);
 
 // The base case with the first scenario's overrides and the design's values (physical
 // units, in the design space's order): ready for `truckopt simulate`.
-std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment);
+std::string design_yaml(const Study& s, const std::vector<double>& values, const std::string& comment,
+                        const std::string& out_dir);
 
 // The work of an MPI rank other than 0: build the study's problem and evaluate its share
 // of every batch rank 0 sends. Returns the exit code (2 for a study rank 0 also refuses).

@@ -64,7 +64,7 @@ contact:
   poisson_ratio: 0.28
   patch_fade_depth: 2e-06
   flange_contact_angle: 0.2617993878
-  profiles_dir: ../shared/data/profiles
+  profiles_dir: ../../../../shared/data/profiles
   wheel: worn_high_mileage.prw
   rail: site_b_hr.prr
   rail_gauge_side: positive
