@@ -41,6 +41,7 @@ add_library(truckopt_design
   input/catalog.cpp
   input/case_schema.cpp
   input/input_limits.cpp
+  input/input_notes.cpp
   input/case_writer.cpp
   input/contact_source.cpp
   input/contact_table_io.cpp

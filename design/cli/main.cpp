@@ -44,9 +44,9 @@ int run(int argc, char** argv) {
       ->take_all();
   simulate->add_option("--out", sim.out, "output folder (default: a new folder under runs/)");
   simulate->add_option("--integrator", sim.integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
-  truckopt::add_number_option(simulate, "--dt", sim.dt, "RK4 step in seconds (rk4: throughout; rk4-thesis: the "
+  truckopt::add_number_option(simulate, "--dt", sim.dt, "RK4 step, e.g. '0.75 ms' (rk4: throughout; rk4-thesis: the "
                                        "off-flange step, on-flange a quarter of it)",
-                              "a time step in seconds");
+                              "a time step (s, ms)", truckopt::dim::time);
   simulate->add_flag("--no-figures", sim.no_figures, "skip the gnuplot figures");
 
   truckopt::RegimeArgs reg;
@@ -67,29 +67,29 @@ int run(int argc, char** argv) {
   contact->add_option("--wheel", con.wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--rail", con.rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
   contact->add_option("--preset", con.preset, "placement defaults: na-freight (default) or manchester");
-  truckopt::add_case_number_option(contact, "--gauge", con.gauge, "track gauge, m", "contact.placement", "track_gauge");
+  truckopt::add_case_number_option(contact, "--gauge", con.gauge, "track gauge, e.g. '56.5 in' (a bare number is m)", "contact.placement", "track_gauge");
   truckopt::add_case_number_option(contact, "--gauge-depth", con.gauge_depth,
-                                   "depth below the top of rail where gauge is measured, m", "contact.placement",
+                                   "depth below the top of rail where gauge is measured, e.g. '14 mm'", "contact.placement",
                                    "gauge_depth");
   truckopt::add_case_number_option(contact, "--cant", con.cant, "rail cant, rad (1:40 = 0.025)", "contact.placement", "rail_cant");
-  truckopt::add_case_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, m",
+  truckopt::add_case_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, e.g. '53 in'",
                                    "contact.placement", "back_to_back");
-  truckopt::add_case_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, m",
+  truckopt::add_case_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, e.g. '70 mm'",
                                    "contact.placement", "tape_circle_distance");
-  truckopt::add_case_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, m",
+  truckopt::add_case_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, e.g. '18 in'",
                                    "contact.placement", "nominal_rolling_radius");
   contact->add_option("--rail-gauge-side", con.rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
   truckopt::add_number_option(contact, "--wheel-flange-back", con.wheel_flange_back,
-                              "flange back in the wheel file's y, m (default: the profile's end beyond the flange)",
-                              "a position in metres");
-  truckopt::add_case_number_option(contact, "--half-range", con.half_range, "table half range, m (default 0.025)", "contact.grid",
+                              "flange back in the wheel file's y, e.g. '-70 mm' (default: the profile's end beyond the flange)",
+                              "a position (m, mm, in)", truckopt::dim::length);
+  truckopt::add_case_number_option(contact, "--half-range", con.half_range, "table half range (default 25 mm)", "contact.grid",
                                    "table_half_range");
-  truckopt::add_case_number_option(contact, "--step", con.step, "table step, m (default 5e-5)", "contact.grid", "table_step");
+  truckopt::add_case_number_option(contact, "--step", con.step, "table step (default 0.05 mm)", "contact.grid", "table_step");
   truckopt::add_number_option(contact, "--wheel-load", con.wheel_load,
-                              "static load on each wheel for elastic_patches.csv, N (default 100e3: between a "
+                              "static load on each wheel for elastic_patches.csv, e.g. '35 klbf' (default 100 kN: between a "
                               "loaded 286k car's 159 kN and an empty car's 28 kN; the patches and their normal "
                               "stiffness depend on the load)",
-                              "a force in N");
+                              "a force (N, kN, lbf)", truckopt::dim::force);
   contact->add_option("--out", con.out, "output folder (default: a new folder under runs/)");
   contact->add_flag("--no-figures", con.no_figures, "skip the gnuplot figures");
 
@@ -99,7 +99,7 @@ int run(int argc, char** argv) {
   stability->add_option("file", st.file, "case YAML (default: the embedded baseline)");
   stability->add_option("--set", st.overrides, "override a key")->take_all();
   stability->add_option("--method", st.method, "linear (default), nonlinear or both");
-  stability->add_option("--speeds", st.speeds, "a:b:n, m/s: speeds scanned and searched (default 5:60:12)");
+  stability->add_option("--speeds", st.speeds, "a:b:n, speeds scanned and searched, e.g. '10 mph:130 mph:12' (default 5:60:12, m/s)");
   stability->add_option("--out", st.out, "output folder (default: a new folder under runs/)");
   stability->add_flag("--no-figures", st.no_figures, "skip the gnuplot figures");
 
@@ -132,7 +132,8 @@ int run(int argc, char** argv) {
                               "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)",
                               "a fraction in [0, 1)");
   synth->add_option("--seed", sy.seed, "random seed (default 1)");
-  truckopt::add_number_option(synth, "--every", sy.every, "sample interval, s (default 0.01)", "a sample interval in seconds");
+  truckopt::add_number_option(synth, "--every", sy.every, "sample interval (default 10 ms)", "a sample interval (s, ms)",
+                              truckopt::dim::time);
   synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
   CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");

@@ -12,19 +12,30 @@
 #include "input/case_reader.hpp"
 #include "critical_speed.hpp"
 #include "output/html_report.hpp"
+#include "cli/number_option.hpp"
+#include "input/input_notes.hpp"
 #include "output/run_directory.hpp"
 
 namespace truckopt {
 namespace {
 
 std::vector<double> parse_speeds(const std::string& text) {
-  const std::string format = "--speeds '" + text + "': expected a:b:n with 0 < a < b (m/s) and n >= 2";
+  const std::string format =
+      "--speeds '" + text + "': expected a:b:n with speeds 0 < a < b ('10 mph:130 mph:12', or m/s) and n >= 2";
   const auto c1 = text.find(':'), c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
   if (c2 == std::string::npos) throw ConfigError(format);
-  std::stringstream sa(text.substr(0, c1)), sb(text.substr(c1 + 1, c2 - c1 - 1));
-  double a, b;
-  if (!(sa >> a) || !(sa >> std::ws).eof() || !(sb >> b) || !(sb >> std::ws).eof() || !(0 < a && a < b))
-    throw ConfigError(format);
+  const std::string lower = text.substr(0, c1), upper = text.substr(c1 + 1, c2 - c1 - 1);
+  const auto speed = [&](const std::string& part) {
+    try {
+      return parse_quantity(part, dim::speed);
+    } catch (const std::invalid_argument&) {
+      throw ConfigError(format);
+    }
+  };
+  const double a = speed(lower), b = speed(upper);
+  if (!(0 < a && a < b)) throw ConfigError(format);
+  const std::string bare = bare_number_note("", lower, dim::speed) + bare_number_note("", upper, dim::speed);
+  if (!bare.empty()) add_input_note("--speeds " + text + " has no unit: its speeds read in m/s (SI)");
   // n is checked as a whole number in range before any speed is made (1e9 would fill the
   // memory, 2.5 was truncated to 2).
   const int n = static_cast<int>(

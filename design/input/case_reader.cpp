@@ -9,6 +9,7 @@
 
 #include "input/case_schema.hpp"
 #include "input/case_source.hpp"
+#include "input/input_notes.hpp"
 #include "input/irregularity_reader.hpp"
 #include "input/track_reader.hpp"
 #include "input/catalog.hpp"
@@ -353,6 +354,9 @@ CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std
                                                  "<embedded baseline>"}
                                   : load_case_document(file);
   for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq != std::string::npos)
+      add_input_note(bare_number_note("--set " + o, o.substr(eq + 1), case_key_dimension(o.substr(0, eq))));
     apply_override(doc.root, o, doc.source);
     anchor_override_paths(doc.root, o.substr(0, o.find('=')), "");  // typed in the working directory
   }

@@ -1,6 +1,8 @@
 #include "input/case_schema.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 
 #include "input/config_error.hpp"
 #include "input/geometry_plausibility.hpp"
@@ -208,6 +210,29 @@ const std::vector<std::string>& documented_case_paths() {
     return p;
   }();
   return paths;
+}
+
+std::optional<Dimension> case_key_dimension(const std::string& path) {
+  std::optional<Dimension> d;
+  // The quantities read outside the key table (case_reader.cpp); angles and ratios have no
+  // unit to assume.
+  if (path == "run.speed") d = dim::speed;
+  if (path == "track.radius" || path == "contact.wheel_flange_back") d = dim::length;
+  if (const VehicleParameter* v = find_vehicle_parameter(path)) d = v->dimension;
+  for (const CaseKey& k : case_keys()) {
+    const std::string group = k.group;
+    if (k.kind == KeyKind::quantity && group.substr(0, group.find('.')) + "." + k.key == path) d = k.dimension;
+  }
+  if (d && *d == dim::none) d.reset();
+  return d;
+}
+
+std::string bare_number_note(const std::string& what, const std::string& value, std::optional<Dimension> d) {
+  if (!d || value.empty()) return "";
+  char* end = nullptr;
+  std::strtod(value.c_str(), &end);
+  if (end != value.c_str() + value.size() || std::isspace(static_cast<unsigned char>(value[0]))) return "";
+  return what + " has no unit: read as " + value + " " + si_unit(*d) + " (SI)";
 }
 
 std::vector<std::string> case_section_keys(const std::string& section) {

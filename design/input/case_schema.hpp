@@ -13,6 +13,7 @@
 // (case_reader.cpp, kCantBase).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,14 @@ const VehicleParameter& vehicle_parameter(const std::string& path);
 // vehicle descriptors and the keys with interactions listed above. --set, a study's
 // set/list and a sweep may set any of them, present in the case or not.
 const std::vector<std::string>& documented_case_paths();
+
+// The dimension of the quantity at `path` ("run.speed": speed), or nullopt for a key that
+// is not a quantity with a unit (a choice, a whole number, a ratio, a path).
+std::optional<Dimension> case_key_dimension(const std::string& path);
+// What a bare number typed for a quantity becomes, said once: "--set run.speed=40 has no
+// unit: read as 40 m/s (SI)"; "" when `value` has a unit, is no number, or `path` has no
+// unit. `what` names where it was typed ("--set run.speed=40", "--gauge 1.4351").
+std::string bare_number_note(const std::string& what, const std::string& value, std::optional<Dimension> d);
 
 // The keys present in `root` that setting `path` makes contradictory, to be dropped (the
 // key set explicitly wins): track.radius and track.degree_of_curve displace each other;

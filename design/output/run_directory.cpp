@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "input/config_error.hpp"
+#include "input/input_notes.hpp"
 #include "output/run_lock.hpp"
 
 #ifndef TRUCKOPT_VERSION
@@ -75,6 +76,8 @@ RunDirectory::RunDirectory(const std::string& path, const std::string& label, Fo
   if (ec) throw std::runtime_error(path_ + ": cannot create output folder: " + ec.message());
   lock_ = std::make_shared<const RunFolderLock>(path_);
   claim(path_, label, use);
+  // The inputs are accepted and the run's work is to be kept: what their reading assumed.
+  for (const std::string& note : take_input_notes()) std::cerr << "truckopt: note: " << note << "\n";
 }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {

@@ -51,12 +51,15 @@ TEST(Main, AYamlKeyThatIsAMappingIsRefusedNotAborted) {
 TEST(Main, ANonFiniteNumericOptionNamesTheOptionValueAndWhatWasExpected) {
   // CLI11 read inf, nan and 1e999 into the double and the run went on with them.
   expect_one_line_refusal("contact --wheel w.prw --rail r.prr --cant inf",
-                          "--cant 'inf': expected a number in SI (from -0.1 to 0.1)");
-  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e999", "--step '1e999': expected a number in SI");
-  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --gauge nan", "--gauge 'nan': expected a number in SI");
+                          "--cant 'inf': expected a number or angle (rad, deg), from -0.1 to 0.1");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --step 1e999",
+                          "--step '1e999': value is not finite: '1e999' (expected a length (m, mm, in, ft), from 1e-06 "
+                          "to 0.002 m)");
+  expect_one_line_refusal("contact --wheel w.prw --rail r.prr --gauge nan", "--gauge 'nan': value is not finite");
   expect_one_line_refusal("contact --wheel w.prw --rail r.prr --half-range abc", "--half-range 'abc': expected");
-  expect_one_line_refusal("simulate --integrator rk4 --dt inf", "--dt 'inf': expected a time step in seconds");
-  expect_one_line_refusal("synth --channels ws1_aoa --every -inf", "--every '-inf': expected a sample interval");
+  expect_one_line_refusal("simulate --integrator rk4 --dt inf", "--dt 'inf': value is not finite: 'inf' (expected a time step (s, ms))");
+  expect_one_line_refusal("synth --channels ws1_aoa --every -inf", "--every '-inf': value is not finite");
+  expect_one_line_refusal("simulate --integrator rk4 --dt '2 m'", "--dt '2 m'");
 }
 
 // A finite value a case file would refuse is refused from the option that stands for it.
@@ -73,7 +76,37 @@ TEST(Main, AWordThatIsNoCommandIsNamedWithTheClosestCommand) {
 }
 
 TEST(Main, ACommandLineErrorIsOneLine) {
-  expect_one_line_refusal("simulate --dt abc", "--dt 'abc': expected a time step in seconds");
+  expect_one_line_refusal("simulate --dt abc", "--dt 'abc': expected a number, got 'abc' (expected a time step (s, ms))");
+}
+
+// Options take units as the files do; a bare number where a unit matters is read in SI and
+// says so once, when the run begins (a refusal stays one line).
+TEST(Main, OptionsTakeUnitsAndABareNumberSaysWhichItAssumed) {
+  const testing::TempFolder dir;
+  const auto stability = [&](const std::string& speeds, const std::string& name) {
+    const testing::CliResult r = testing::run_cli("stability --no-figures --speeds '" + speeds + "' --out " +
+                                                      (dir / name).string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return std::make_pair(testing::read_json(dir / name / "summary.json")["speed_range_mps"], r.err);
+  };
+  const auto [mph, mph_err] = stability("10 mph:50 mph:3", "mph");
+  EXPECT_DOUBLE_EQ(mph[0].get<double>(), 10 * 0.44704);
+  EXPECT_DOUBLE_EQ(mph[1].get<double>(), 50 * 0.44704);
+  EXPECT_EQ(mph_err.find("note"), std::string::npos) << mph_err;
+  const auto [si, si_err] = stability("5:25:3", "si");
+  EXPECT_DOUBLE_EQ(si[1].get<double>(), 25.0);
+  EXPECT_NE(si_err.find("truckopt: note: --speeds 5:25:3 has no unit: its speeds read in m/s (SI)"), std::string::npos)
+      << si_err;
+
+  const testing::CliResult bare =
+      testing::run_cli("simulate --no-figures --set run.speed=20 --out " + (dir / "bare").string(), dir);
+  EXPECT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_NE(bare.err.find("truckopt: note: --set run.speed=20 has no unit: read as 20 m/s (SI)"), std::string::npos)
+      << bare.err;
+  const testing::CliResult united =
+      testing::run_cli("simulate --no-figures --set 'run.speed=40 mph' --out " + (dir / "united").string(), dir);
+  EXPECT_EQ(united.exit_code, 0) << united.err;
+  EXPECT_EQ(united.err.find("note"), std::string::npos) << united.err;
 }
 
 }  // namespace
