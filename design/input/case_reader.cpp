@@ -2,6 +2,7 @@
 #include "input/case_reader.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <optional>
 
@@ -193,6 +194,14 @@ double read_track(Section& tr, const std::string& base_dir, CurveEntryCase& c, s
     tr.fail("radius", tr.raw("radius"), "give either degree_of_curve or radius, not both");
   double curvature = 0.0;
   if (by_degree) {
+    // Degrees of curve are said in degrees; a bare number is read in rad like every angle,
+    // so "3" is refused, and the refusal says how to write it.
+    const YAML::Node dc = tr.raw("degree_of_curve");
+    char* end = nullptr;
+    const double bare = dc.IsScalar() ? std::strtod(dc.Scalar().c_str(), &end) : 0.0;
+    if (dc.IsScalar() && end == dc.Scalar().c_str() + dc.Scalar().size() && !dc.Scalar().empty() &&
+        !kDegreeOfCurveDomain.is_plausible(bare) && kDegreeOfCurveDomain.is_plausible(bare * kPi / 180))
+      tr.fail("degree_of_curve", dc, "a bare number is read in rad: write '" + dc.Scalar() + " deg'");
     c.curve.degree_of_curve = tr.quantity("degree_of_curve", dim::none, kDegreeOfCurveDomain);
     curvature = curvature_from_degree_of_curve(c.curve.degree_of_curve);
   } else if (by_radius) {
@@ -360,7 +369,28 @@ CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std
     apply_override(doc.root, o, doc.source);
     anchor_override_paths(doc.root, o.substr(0, o.find('=')), "");  // typed in the working directory
   }
-  return read_case(doc.root, doc.source);
+  CurveEntryCase c;
+  try {
+    c = read_case(doc.root, doc.source);
+  } catch (const ConfigError& e) {
+    // A refused value the command line gave is the command line's, not the case file's line.
+    for (const std::string& o : overrides)
+      if (o.substr(0, o.find('=')) == e.key())
+        throw ConfigError(doc.source + ": --set " + o + ": " + e.reason(), e.key(), e.reason());
+    throw;
+  }
+  // The case's name describes the case as written ("radial truck 2.5 degree curve entry");
+  // what the command line changed is said beside it, so no title claims what was not run.
+  // A flow value (a route, irregularities) is named by its key alone.
+  std::string changed;
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string value = eq == std::string::npos ? "" : o.substr(eq + 1);
+    const bool flow = !value.empty() && (value[0] == '[' || value[0] == '{');
+    changed += (changed.empty() ? "" : ", ") + (flow ? o.substr(0, eq) + " changed" : o);
+  }
+  if (!changed.empty()) c.name += " (with " + changed + ")";
+  return c;
 }
 
 }  // namespace truckopt

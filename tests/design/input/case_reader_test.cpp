@@ -300,3 +300,29 @@ TEST(SimulateCommand, SetsASuperelevationTheCaseOmitsAsACantHeight) {
 
 }  // namespace
 }  // namespace truckopt
+
+namespace truckopt {
+namespace {
+
+// A run's title named the catalog's 2.5 degree curve after --set made it 3 degrees.
+TEST(CaseFromCli, TheNameSaysWhatTheCommandLineChanged) {
+  const CurveEntryCase c = read_case_from_cli("radial", {"track.degree_of_curve=3 deg", "run.speed=40 mph"});
+  EXPECT_EQ(c.name, "radial truck 2.5 degree curve entry, viscous secondary (with track.degree_of_curve=3 deg, "
+                    "run.speed=40 mph)");
+  EXPECT_EQ(read_case_from_cli("radial", {}).name, "radial truck 2.5 degree curve entry, viscous secondary");
+}
+
+// "3" for a 3 degree curve was read as 3 rad and refused as "from 0 to 1", at the catalog's
+// line: now at the command line's value, saying how to write it.
+TEST(CaseFromCli, ABareDegreeOfCurveIsRefusedAtTheSetWithHowToWriteIt) {
+  try {
+    read_case_from_cli("radial", {"track.degree_of_curve=3"});
+    FAIL() << "3 rad read";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "radial: --set track.degree_of_curve=3: a bare number is read in rad: write '3 deg', got '3'");
+  }
+}
+
+}  // namespace
+}  // namespace truckopt
