@@ -30,6 +30,7 @@ add_library(truckopt_design
   cli/interrupt.cpp
   cli/optimize_command.cpp
   cli/pareto_command.cpp
+  cli/progress.cpp
   cli/simulate_command.cpp
   cli/regime_command.cpp
   cli/stability_command.cpp

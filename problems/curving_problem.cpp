@@ -61,9 +61,11 @@ CurvingProblem::CurvingProblem(std::shared_ptr<const CurvingProblemSetup> setup,
     throw std::invalid_argument("curving problem: constraints need a target speed or an L/V limit");
   if (!s_->IsValid(&why)) throw std::invalid_argument(why);
   const auto base = evaluate({s_->base}, s_->scenarios, s_->threads);
-  for (const ScenarioResult& r : base[0]) {
+  for (std::size_t i = 0; i < base[0].size(); ++i) {
+    const ScenarioResult& r = base[0][i];
     if (r.status != RunStatus::ok)
-      throw std::invalid_argument("curving problem: the base design fails: " + r.message);
+      throw std::invalid_argument("curving problem: the base design fails in scenario '" + s_->scenarios[i].name +
+                                  "': " + r.message);
     baseline_wear_.push_back(r.curving.total_wear_work);
     baseline_flange_.push_back(r.curving.peak_flange_force);
   }

@@ -1,6 +1,9 @@
 #include "cli/interrupt.hpp"
 #include "cli/failure.hpp"
 #include "cli/optimize_command.hpp"
+#include "cli/progress.hpp"
+
+#include <unistd.h>
 
 #include <chrono>
 #include <iostream>
@@ -24,42 +27,50 @@
 namespace truckopt {
 namespace {
 
-// Prints a line per evaluation to stderr.
+// Reports each evaluation (cli/progress.hpp), a failed one with its reason.
 class Progress : public Problem {
  public:
-  explicit Progress(const Problem& inner) : inner_(inner), start_(std::chrono::steady_clock::now()) {}
+  Progress(const Problem& inner, std::vector<std::string> scenario_names, std::size_t total)
+      : inner_(inner), names_(std::move(scenario_names)), log_(total, std::cerr, isatty(STDERR_FILENO)) {}
   std::vector<double> fitness(const std::vector<double>& x) const override {
-    std::vector<double> f = inner_.fitness(x);
-    report(f);
+    Outcome outcome;
+    return fitness(x, outcome);
+  }
+  std::vector<double> fitness(const std::vector<double>& x, Outcome& outcome) const override {
+    std::vector<double> f = inner_.fitness(x, outcome);
+    log_.evaluation(f[0], failure_reason(outcome, names_));
     return f;
   }
   std::vector<Evaluation> batch_fitness(const std::vector<std::vector<double>>& xs,
                                         const EvaluationFinished& finished) const override {
     return inner_.batch_fitness(xs, [&](std::size_t i, const Evaluation& e) {
-      report(e.fitness);
+      log_.evaluation(e.fitness[0], failure_reason(e.outcome, names_));
       if (finished) finished(i, e);
     });
   }
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const override { return inner_.get_bounds(); }
   std::size_t get_nic() const override { return inner_.get_nic(); }
-  std::string history_csv() const { return "evaluation,objective,best,elapsed_s\n" + history_; }
+  EvaluationProgress& log() const { return log_; }
 
  private:
-  void report(const std::vector<double>& f) const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++n_;
-    best_ = std::min(best_, f[0]);
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    std::cerr << fmt::format("truckopt: evaluation {}: {:.6g} (best {:.6g}), {:.1f} s\n", n_, f[0], best_, t);
-    history_ += fmt::format("{},{:.10g},{:.10g},{:.3f}\n", n_, f[0], best_, t);
-  }
   const Problem& inner_;
-  std::chrono::steady_clock::time_point start_;
-  mutable std::string history_;
-  mutable std::mutex mutex_;
-  mutable int n_ = 0;
-  mutable double best_ = 1e300;
+  std::vector<std::string> names_;
+  mutable EvaluationProgress log_;
 };
+
+// What the solver's stop means ("nlopt code 4" said nothing).
+std::string solver_status_text(const SolverStatus& st, bool ipopt) {
+  if (ipopt) return st.message;
+  switch (st.code) {
+    case 1: return "converged (NLopt success, code 1)";
+    case 2: return "reached the objective's stop value (code 2)";
+    case 3: return "converged: the objective changed less than its tolerance (code 3)";
+    case 4: return "converged: the design moved less than its tolerance (code 4)";
+    case 5: return "stopped at the evaluation limit, solver.max_evaluations (code 5)";
+    case 6: return "stopped at the time limit (code 6)";
+    default: return st.message;
+  }
+}
 
 // Lead wheelset of the baseline and the best design on the first scenario, over time: the
 // one run optimize repeats, as time histories are not part of an evaluation's outcome.
@@ -83,15 +94,7 @@ std::string before_after_csv(const Study& s, const VehicleParams& best) {
   return out;
 }
 
-const char* kPlots = R"(set terminal pngcairo size 900,540
-set datafile separator ','
-set grid
-set key outside right
-set output 'convergence.png.part'
-set xlabel 'evaluation'
-set ylabel 'objective (baseline design = its metric 1)'
-plot 'history.csv' every ::1 using 1:2 with points pt 7 ps 0.7 title 'evaluated', '' every ::1 using 1:3 with lines lw 2 title 'best so far'
-unset output
+const char* kBeforeAfter = R"(
 set output 'before_after.png.part'
 set multiplot layout 2,1
 set xlabel 'time (s)'
@@ -102,6 +105,27 @@ plot 'before_after.csv' every ::1 using 1:6 with lines lw 1.5 title 'baseline', 
 unset multiplot
 unset output
 )";
+
+// The convergence of designs that ran: a failed design's score (the failure value) would
+// set the scale and flatten the progress, so failures are marked along the top instead.
+std::string plots(double baseline, bool any_failed) {
+  std::string failed = any_failed ? ", '' every ::1 using 1:(strcol(5) eq \"failed\" ? ymax : NaN) with points pt 2 ps 1 lc "
+                                    "rgb '#c00000' title 'failed (reason in the log and evaluations.db)'"
+                                  : "";
+  return fmt::format(R"(set terminal pngcairo size 900,540
+set datafile separator ','
+set grid
+set key below
+stats 'history.csv' every ::1 using (strcol(5) eq "ok" ? $2 : NaN) nooutput
+ymax = STATS_max + 0.05 * (STATS_max - STATS_min + 1e-9)
+set yrange [*:ymax]
+set output 'convergence.png.part'
+set xlabel 'evaluation'
+set ylabel 'objective (the base design scores {:.4g})'
+plot 'history.csv' every ::1 using 1:(strcol(5) eq "ok" ? $2 : NaN) with points pt 7 ps 0.7 title 'evaluated', '' every ::1 using 1:3 with steps lw 2 title 'best so far'{}
+unset output
+)", baseline, failed) + kBeforeAfter;
+}
 
 }  // namespace
 
@@ -120,20 +144,25 @@ int run_optimize(const OptimizeArgs& a) {
     const auto db = open_evaluations(dir.path(), a.resume, s.identity);
     resume_on_interrupt(resume_command("optimize", a, dir.path()));
     CachedProblem cached(spread, db);
-    const Progress progress(cached);
+    std::vector<std::string> names;
+    for (const Scenario& sc : s.setup->scenarios) names.push_back(sc.name);
+    const std::size_t n = s.setup->space.size();
+    const std::size_t total = 1 + static_cast<std::size_t>(s.solver.max_evaluations) * (s.ipopt ? 2 * n + 1 : 1);
+    const Progress progress(cached, names, total);
     const std::vector<double> x0 = s.setup->space.baseline_unit();
-    const double baseline = cached.fitness(x0)[0];
+    const double baseline = progress.fitness(x0)[0];
     IpoptOptions io;
     io.max_iterations = s.solver.max_evaluations;  // for Ipopt: iterations, each 2n + 1 runs
     io.difference_step = 1e-3;  // in the unit box: 0.1 % of each variable's range
     const OptimizeResult r = s.ipopt ? minimize_ipopt(progress, x0, io) : minimize_nlopt(progress, x0, s.solver);
+    progress.log().finish();
     const std::vector<double> values = s.setup->space.values(r.x);
     dir.write("best.yaml", design_yaml(s, values, "The optimised design of study '" + s.name + "' on its first scenario.",
                                       dir.path()));
     nlohmann::json j;
     j["tool"] = tool_version();
     j["study"] = s.name;
-    j["solver"] = {{"algorithm", s.ipopt ? "ipopt" : to_string(s.solver.algorithm)}, {"status", r.status.message},
+    j["solver"] = {{"algorithm", s.ipopt ? "ipopt" : to_string(s.solver.algorithm)}, {"status", solver_status_text(r.status, s.ipopt)},
                    {"max_evaluations", s.solver.max_evaluations}, {"seed", s.solver.seed}};
     j["baseline_objective"] = baseline;
     j["best_objective"] = r.f;
@@ -156,10 +185,30 @@ int run_optimize(const OptimizeArgs& a) {
                      {"total_wear_work_J", o.total_wear_work}});
     }
     j["best_scenarios"] = per;
+    // What the design is judged by beside its objective: its critical speed and how far it
+    // stands from each limit the study sets (a margin g <= 0 holds the limit).
+    if (best_outcome.critical_speed) {
+      const CriticalSpeedOutcome& c = *best_outcome.critical_speed;
+      j["best_critical_speed"] = {{"speed_m_s", c.speed}, {"speed_mph", c.speed / kMph},
+                                  {"status", to_string(c.status)}, {"frequency_Hz", c.frequency}, {"mode", c.mode}};
+    }
+    nlohmann::json margins = nlohmann::json::object();
+    if (best_outcome.critical_speed_margin)
+      margins["critical_speed"] = {{"g", *best_outcome.critical_speed_margin},
+                                   {"target_m_s", s.setup->target_speed},
+                                   {"holds", *best_outcome.critical_speed_margin <= 0}};
+    if (best_outcome.l_over_v_margin)
+      margins["l_over_v"] = {{"g", *best_outcome.l_over_v_margin},
+                             {"limit", s.setup->l_over_v_limit},
+                             {"sustained_l_over_v", best_outcome.sustained_l_over_v.value_or(0.0)},
+                             {"holds", *best_outcome.l_over_v_margin <= 0}};
+    if (!margins.empty()) j["best_margins"] = margins;
     dir.write("summary.json", j.dump(2) + "\n");
-    dir.write("history.csv", progress.history_csv());
+    dir.write("history.csv", progress.log().history_csv());
     dir.write("before_after.csv", before_after_csv(s, s.setup->space.apply(s.setup->base, r.x)));
-    if (!a.no_figures) dir.draw(kPlots, {"convergence.png", "before_after.png"});
+    if (!a.no_figures)
+      dir.draw(plots(baseline, progress.log().history_csv().find(",failed\n") != std::string::npos),
+               {"convergence.png", "before_after.png"});
     write_html_report(dir.path());
     std::cout << fmt::format("{}: objective {:.6g} -> {:.6g} ({} evaluations computed, {} reused); "
                              "results in {}\n",

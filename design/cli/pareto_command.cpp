@@ -1,6 +1,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/failure.hpp"
 #include "cli/pareto_command.hpp"
+#include "cli/progress.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -155,7 +156,8 @@ int run_pareto(const ParetoArgs& a) {
     std::string generations = "generation,evaluations,hypervolume\n";
     const ParetoFront front = pareto_front(cached, s.pareto, s.reference, [&](unsigned g, double hv, long n) {
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cerr << fmt::format("truckopt: generation {}: hypervolume {:.6g}, {} evaluations, {:.1f} s\n", g, hv, n, t);
+      std::cerr << fmt::format("truckopt: generation {}/{}: hypervolume {:.6g}, {} evaluations, {:.1f} s{}\n", g,
+                               s.pareto.generations, hv, n, t, time_left(g, s.pareto.generations, t));
       generations += fmt::format("{},{},{:.10g}\n", g, n, hv);
     });
     if (front.f.empty()) throw std::runtime_error("pareto: no design was evaluated");
