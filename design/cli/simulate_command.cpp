@@ -60,7 +60,7 @@ int run_simulate(const SimulateArgs& args) {
     dir.write("timeseries.csv", timeseries_csv(r));
     dir.write("patches.csv", patches_csv(r));
     dir.write("summary.json", summary_json(c, r, s));
-    if (!args.no_figures) write_figures(dir, &c);
+    if (!args.no_figures) write_figures(dir, c, r);
 
     std::cout << fmt::format("{}: {} after {:.3f} s simulated ({:.3f} s wall, {} rhs evaluations)\n",
                              c.name, r.status == RunStatus::ok ? "ok" : r.message, r.sim_time,

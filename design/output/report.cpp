@@ -1,5 +1,6 @@
 #include "output/report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -110,34 +111,81 @@ std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
 
 namespace {
 
-// The lead wheelset's irregular rails and cross-level over its flange forces, against the
-// distance the car has travelled; a dashed line where the lead wheelset meets each of the
-// route's section boundaries.
-std::string track_response_script(const CurveEntryCase& c, const std::function<int(const std::string&)>& column_of) {
-  const double lead_start = c.run.carbody_start_position + c.vehicle.half_truck_spacing + c.vehicle.half_wheelbase;
-  std::string marks;
-  const double travelled = c.run.speed * c.simulation.duration;  // gnuplot does not clip arrows
-  for (double b : c.make_track().section_boundaries())
-    if (b - lead_start > 0.0 && b - lead_start < travelled)
-      marks += fmt::format("set arrow from {:.6g}, graph 0 to {:.6g}, graph 1 nohead dt 2 lc rgb 'gray50'\n", b - lead_start,
-                         b - lead_start);
+// A tic step of 1, 2 or 5 times a power of ten near `rough`.
+double nice_step(double rough) {
+  const double p = std::pow(10.0, std::floor(std::log10(rough)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= rough) return m * p;
+  return 10 * p;
+}
+
+// Where the lead wheelset stands, as distance travelled, when at route position `s`.
+double lead_distance(const CurveEntryCase& c, double s) {
+  return s - (c.run.carbody_start_position + c.vehicle.half_truck_spacing + c.vehicle.half_wheelbase);
+}
+
+// The marks every figure against distance carries: each section's start where the lead
+// wheelset enters it (labelled with the section's kind), and where a stopped run stopped.
+std::string distance_marks(const CurveEntryCase& c, const SimulationResult& r) {
+  // The axis ends where the run ended (gnuplot does not clip arrows to the data).
+  const bool stopped = r.status != RunStatus::ok && !r.samples.empty();
+  const double travelled = stopped ? r.samples.back().distance : c.run.speed * c.simulation.duration;
+  std::string marks = fmt::format("set xrange [0:{:.6g}]\n", travelled);
+  double start = 0.0;
+  const Track track = c.make_track();  // kept: its route is read by reference
+  for (const TrackSection& section : track.route().sections) {
+    const double d = lead_distance(c, start);
+    start += section.length;
+    if (!(d > 0.0 && d < travelled) || section.length <= 0.0) continue;
+    marks += fmt::format("set arrow from {0:.6g}, graph 0 to {0:.6g}, graph 1 nohead dt 2 lc rgb 'gray50'\n"
+                         "set label '{1}' at {0:.6g}, graph 0.96 left offset character 0.3,0 font ',9' "
+                         "tc rgb 'gray30'\n",
+                         d, to_string(section.kind));
+  }
+  if (stopped) {
+    const double d = travelled;
+    marks += fmt::format("set arrow from {0:.6g}, graph 0 to {0:.6g}, graph 1 nohead lw 2 lc rgb '#c00000'\n"
+                         "set label 'run stopped: {1}' at {0:.6g}, graph 0.88 right offset character -0.3,0 "
+                         "font ',9' tc rgb '#c00000'\n",
+                         d, to_string(r.status));
+  }
+  return marks;
+}
+
+// "left (high) rail" in a route whose curves all turn right (its outer rail is the left),
+// "left rail" where they turn both ways or there is no curve.
+std::pair<std::string, std::string> rail_names(const CurveEntryCase& c) {
+  bool right = false, left = false;
+  const Track track = c.make_track();
+  for (const TrackSection& s : track.route().sections)
+    if (s.kind == TrackSection::Kind::curve) (s.curvature > 0 ? right : left) |= s.curvature != 0;
+  if (right == left) return {"left rail", "right rail"};
+  return right ? std::pair<std::string, std::string>{"left (high) rail", "right (low) rail"}
+               : std::pair<std::string, std::string>{"left (low) rail", "right (high) rail"};
+}
+
+// The lead wheelset's irregular rails and cross-level over its flange forces.
+std::string track_response_script(const std::function<int(const std::string&)>& column_of,
+                                  const std::pair<std::string, std::string>& rails) {
   return fmt::format(
-      "set output 'track_response.png.part'\nset multiplot layout 2,1\nset xlabel 'distance travelled (m)'\n{}"
-      "set ylabel 'under wheelset 1 (mm)'\n"
-      "plot 'timeseries.csv' every ::1 using 2:(1000*column({})) with lines lw 1.5 title 'left rail, lateral', "
-      "'' every ::1 using 2:(1000*column({})) with lines lw 1.5 title 'right rail, lateral', "
+      "set terminal pngcairo size 900,800\nset key below\n"
+      "set output 'track_response.png.part'\nset multiplot layout 2,1\n"
+      "set ylabel 'rails under wheelset 1 (mm)'\n"
+      "plot 'timeseries.csv' every ::1 using 2:(1000*column({})) with lines lw 1.5 title '{}, lateral', "
+      "'' every ::1 using 2:(1000*column({})) with lines lw 1.5 title '{}, lateral', "
       "'' every ::1 using 2:(1000*column({})) with lines lw 1.5 title 'cross-level'\n"
-      "set ylabel 'wheelset 1 flange force (kN)'\n"
-      "plot 'timeseries.csv' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'left wheel', "
-      "'' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'right wheel'\n"
-      "unset multiplot\nunset output\nunset arrow\nset xlabel 'time (s)'\n",
-      marks, column_of("ws1_irregular_rail_left"), column_of("ws1_irregular_rail_right"), column_of("ws1_cross_level"),
-      column_of("ws1_flange_force_left"), column_of("ws1_flange_force_right"));
+      "set ylabel 'wheelset 1 lateral normal force (kN)'\n"
+      "plot 'timeseries.csv' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'wheel on the {}', "
+      "'' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'wheel on the {}'\n"
+      "unset multiplot\nunset output\n",
+      column_of("ws1_irregular_rail_left"), rails.first, column_of("ws1_irregular_rail_right"), rails.second,
+      column_of("ws1_cross_level"), column_of("ws1_flange_force_left"), rails.first,
+      column_of("ws1_flange_force_right"), rails.second);
 }
 
 }  // namespace
 
-bool write_figures(const RunDirectory& dir, const CurveEntryCase* c) {
+bool write_figures(const RunDirectory& dir, const CurveEntryCase& c, const SimulationResult& r) {
   struct Plot {
     const char* file;
     const char* ylabel;
@@ -152,33 +200,39 @@ bool write_figures(const RunDirectory& dir, const CurveEntryCase* c) {
   };
   // %d stands for wheelset k's lateral column, the others after it in the channel table's
   // order: lateral, aoa, flange L, flange R, L/V L, L/V R, wear number, ...
+  // The "flange force" is the lateral component of a wheel's normal force toward the track
+  // (observation.hpp): the flange's force once on the flange, but on the tread the cone's
+  // share N sin(delta), about 1.4 kN on tangent: it is named for what it is.
   const Plot plots[] = {
-      {"lateral_excursion.png", "lateral excursion (mm)", "(1000*column(%d))"},
+      {"lateral_excursion.png", "wheelset lateral excursion (mm)", "(1000*column(%d))"},
       {"angle_of_attack.png", "angle of attack (mrad)", "(1000*column(%d+1))"},
-      {"flange_force.png", "flange force, larger wheel (kN)",
+      {"flange_force.png", "lateral normal force, larger wheel (kN)",
        "(column(%d+2)>column(%d+3)?column(%d+2):column(%d+3))/1000"},
-      {"l_over_v.png", "L/V, larger wheel", "(column(%d+4)>column(%d+5)?column(%d+4):column(%d+5))"},
+      {"l_over_v.png", "wheel L/V, larger wheel", "(column(%d+4)>column(%d+5)?column(%d+4):column(%d+5))"},
       {"wear_number.png", "wear number (N = J/m)", "(column(%d+6))"},
   };
-  std::string script = "set terminal pngcairo size 900,540\nset datafile separator ','\n"
-                       "set key outside right\nset grid\nset xlabel 'time (s)'\n";
+  // Distance below, time above: at a constant speed one is the other scaled.
+  std::string script = fmt::format(
+      "set terminal pngcairo size 900,540\nset datafile separator ','\nset key outside right\nset grid\n"
+      "set xlabel 'distance travelled (m); dashed: the lead wheelset enters a section'\nset x2label 'time (s)'\nset x2tics\nset xtics nomirror\n"
+      "set link x2 via x/{0:.17g} inverse x*{0:.17g}\nset x2tics {1:g}\n",
+      c.run.speed, nice_step(c.simulation.duration / 6));
+  script += distance_marks(c, r);
   for (const Plot& p : plots) {
     script += fmt::format("set output '{}.part'\nset ylabel '{}'\nplot ", p.file, p.ylabel);
     for (int k = 1; k <= kWheelsetCount; ++k) {
       std::string e = p.expr;
       const std::string col = std::to_string(column_of("ws" + std::to_string(k) + "_lateral"));
       for (std::size_t pos; (pos = e.find("%d")) != std::string::npos;) e.replace(pos, 2, col);
-      script += fmt::format("'timeseries.csv' every ::1 using 1:{} with lines lw 1.5 title 'wheelset {}'{}",
+      script += fmt::format("'timeseries.csv' every ::1 using 2:{} with lines lw 1.5 title 'wheelset {}'{}",
                             e, k, k < kWheelsetCount ? ", " : "\n");
     }
     script += "unset output\n";
   }
   std::vector<std::string> files;
   for (const Plot& p : plots) files.push_back(p.file);
-  if (c) {
-    script += track_response_script(*c, column_of);
-    files.push_back("track_response.png");
-  }
+  script += track_response_script(column_of, rail_names(c));
+  files.push_back("track_response.png");
   return dir.draw(script, files);
 }
 

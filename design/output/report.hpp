@@ -19,9 +19,11 @@ std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
 // Renders the thesis's main plots from timeseries.csv with gnuplot; returns false (and
 // says why on stderr) if gnuplot is missing or fails: figures are a convenience, the data
 // files are the result.
-// With `c`, also track_response.png: the lead wheelset's irregular rails and cross-level
-// over its flange forces against the distance travelled, the route's section boundaries
-// marked where the lead wheelset meets them.
-bool write_figures(const RunDirectory& dir, const CurveEntryCase* c = nullptr);
+// Every figure is against the distance the car travelled (time on the top axis), with a
+// dashed line and the section's name where the lead wheelset enters each section of the
+// route, and a red line where a stopped run stopped. Also track_response.png: the lead
+// wheelset's irregular rails and cross-level over its flange forces. Wheels are named by
+// their rail, high or low in the route's curves when they all turn one way.
+bool write_figures(const RunDirectory& dir, const CurveEntryCase& c, const SimulationResult& r);
 
 }  // namespace truckopt
