@@ -35,6 +35,7 @@ add_library(truckopt_design
   cli/regime_command.cpp
   cli/stability_command.cpp
   cli/sweep_command.cpp
+  cli/sweep_plots.cpp
   cli/synth_command.cpp
   input/case.cpp
   input/case_reader.cpp

@@ -1,4 +1,5 @@
 #include "cli/sweep_command.hpp"
+#include "cli/sweep_plots.hpp"
 #include "cli/failure.hpp"
 
 #include <algorithm>
@@ -102,13 +103,6 @@ bool listed(const std::vector<std::string>& list, const std::string& x) {
 }
 
 // The leading number of a value as written ("150 ft" -> 150), if it has one.
-std::optional<double> leading_number(const std::string& text) {
-  std::istringstream in(text);
-  double x;
-  if (in >> x) return x;
-  return std::nullopt;
-}
-
 struct PointResult {
   RunStatus status = RunStatus::ok;
   std::string message;
@@ -126,6 +120,13 @@ std::string csv_escape(const std::string& s) {
 
 }  // namespace
 
+
+std::optional<double> leading_number(const std::string& text) {
+  std::istringstream in(text);
+  double x;
+  if (in >> x) return x;
+  return std::nullopt;
+}
 
 Sweep read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node doc = load_yaml_file(path);
@@ -309,85 +310,6 @@ std::string history_csv(const Sweep& s, const std::vector<PointResult>& results,
   return out;
 }
 
-std::string plots_script(const Sweep& s, std::vector<std::string>& figures) {
-  std::string g = "set terminal pngcairo size 900,560 noenhanced\nset datafile separator ','\n"
-                  "set grid\nset key below\nset format x '%g'\n";
-  const int metric_base = 2 + 2 * static_cast<int>(s.keys.size()) + 1;  // first metric column
-  for (std::size_t n = 0; n < s.plots.size(); ++n) {
-    const SweepPlot& p = s.plots[n];
-    const std::string figure = fmt::format("plot-{}.png", n + 1);
-    figures.push_back(figure);
-    g += fmt::format("set output '{}.part'\n", figure);
-    if (!p.loop.empty()) {
-      // The two histories side by side: the first file's point i is column i + 2, the
-      // second's i + 3 + the number of points.
-      const Channel &cx = *find_channel(p.loop[0]), &cy = *find_channel(p.loop[1]);
-      const int n = static_cast<int>(s.points.size());
-      g += fmt::format("set title '{}'\nset xlabel '{} ({})'\nset ylabel '{} ({})'\n", s.name, p.loop[0], cx.unit,
-                       p.loop[1], cy.unit);
-      std::string plot = "plot ";
-      for (int i = 0; i < n; ++i)
-        plot += fmt::format("{}'< paste -d, history-{}.csv history-{}.csv' using {}:{} with lines lw 2 title '{}'",
-                            i ? ", " : "", p.loop[0], p.loop[1], i + 2, i + 3 + n, s.points[static_cast<std::size_t>(i)].label());
-      g += plot + "\n";
-      continue;
-    }
-    if (!p.history.empty()) {
-      const Channel& c = *find_channel(p.history[0]);
-      g += fmt::format("set title '{}'\nset xlabel 'time (s)'\nset ylabel '{}{}'\n", s.name,
-                       p.history.size() == 1 ? p.history[0] : std::string("value"),
-                       c.unit.empty() ? "" : " (" + c.unit + ")");
-      std::string plot = "plot ";
-      for (const std::string& h : p.history)
-        for (std::size_t i = 0; i < s.points.size(); ++i) {
-          const std::string title = s.points.size() == 1 ? h
-                                    : p.history.size() == 1 ? s.points[i].label()
-                                                            : h + " " + s.points[i].label();
-          plot += fmt::format("{}'history-{}.csv' using 1:{} with lines lw 2 title '{}'",
-                              plot.size() > 5 ? ", " : "", h, i + 2, title);
-        }
-      g += plot + "\n";
-      continue;
-    }
-    int xk = 0;
-    while (s.keys[static_cast<std::size_t>(xk)] != p.x) ++xk;
-    const int value_col = 2 + 2 * xk, number_col = value_col + 1;
-    bool numeric = true;
-    for (const SweepPoint& pt : s.points) numeric = numeric && leading_number(pt.settings[static_cast<std::size_t>(xk)].second);
-    // The unit written after the numbers, when every point has the same one.
-    std::string unit;
-    for (std::size_t i = 0; i < s.points.size(); ++i) {
-      const std::string& v = s.points[i].settings[static_cast<std::size_t>(xk)].second;
-      std::istringstream in(v);
-      double x;
-      std::string u;
-      in >> x >> u;
-      if (i == 0) unit = u;
-      if (u != unit) unit.clear();
-    }
-    g += fmt::format("set title '{}'\nset xlabel '{}{}'\nset ylabel '{}'\n", s.name, p.x,
-                     numeric && !unit.empty() ? " (" + unit + ")" : "",
-                     p.y.size() == 1 ? p.y[0] : std::string("value (SI)"));
-    // Points whose run stopped early (off the contact table, ...) are drawn apart: their
-    // peaks are only up to the stop.
-    const int status_col = metric_base - 1;
-    std::string plot = "plot ";
-    for (std::size_t k = 0; k < p.y.size(); ++k) {
-      int col = metric_base;
-      while (curving_metric_columns()[static_cast<std::size_t>(col - metric_base)] != p.y[k]) ++col;
-      const std::string x = numeric ? std::to_string(number_col) : "0";
-      const std::string ticks = numeric ? "" : fmt::format(":xticlabels({})", value_col);
-      plot += fmt::format(
-          "{}'points.csv' using {}:(strcol({}) eq 'ok' ? column({}) : NaN){} with linespoints lw 2 "
-          "pt 7 lc {} title '{}', 'points.csv' using {}:(strcol({}) eq 'ok' ? NaN : column({})) "
-          "with points pt 6 ps 2 lc {} title '{} (run stopped early)'",
-          k ? ", " : "", x, status_col, col, ticks, k + 1, p.y[k], x, status_col, col, k + 1, p.y[k]);
-    }
-    g += plot + "\n";
-  }
-  return g;
-}
-
 }  // namespace
 
 int run_sweep(const StudyArgs& args) {
@@ -448,7 +370,14 @@ int run_sweep(const StudyArgs& args) {
       dir.write(fmt::format("point-{}.yaml", i + 1), resolved_yaml(cases[i], dir.path()));
     if (!args.no_figures && !s.plots.empty()) {
       std::vector<std::string> figures;
-      const std::string script = plots_script(s, figures);
+      SweepPlotData data;
+      for (const PointResult& r : results) {
+        data.stopped.push_back(r.status != RunStatus::ok);
+        std::vector<double> m;
+        for (const CurvingMetricColumn& c : curving_metrics()) m.push_back(c.value(r.curving));
+        data.metrics.push_back(m);
+      }
+      const std::string script = sweep_plots_script(s, data, figures);
       dir.draw(script, figures);
     }
     write_html_report(dir.path());

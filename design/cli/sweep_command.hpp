@@ -16,6 +16,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +55,9 @@ struct Sweep {
   std::vector<SweepPlot> plots;
   int threads = 1;
 };
+
+// The number a swept value starts with ("150 ft": 150), if any.
+std::optional<double> leading_number(const std::string& text);
 
 // Throws ConfigError naming file, line and key.
 Sweep read_sweep(const std::string& path, const std::vector<std::string>& overrides);
