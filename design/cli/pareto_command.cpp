@@ -60,9 +60,18 @@ std::string point_row(const Study& s, const std::string& name, const std::vector
                      reported(s.setup->objectives[1], f[1]));
 }
 
+// A design variable's column: its name and SI unit, as the other columns carry theirs
+// ("k_S_N_per_m", "k_B_Nm").
+std::string design_column(const DesignVariable& v) {
+  const std::string si = v.parameter ? si_unit(v.parameter->dimension) : "";
+  std::string suffix;
+  for (char c : si) suffix += c == '/' ? std::string("_per_") : c == '*' || c == '^' ? std::string() : std::string(1, c);
+  return suffix.empty() ? v.name : v.name + "_" + suffix;
+}
+
 std::string front_csv(const Study& s, const ParetoFront& front) {
   std::string out;
-  for (const DesignVariable& v : s.setup->space.variables()) out += v.name + ",";
+  for (const DesignVariable& v : s.setup->space.variables()) out += design_column(v) + ",";
   for (std::size_t k = 0; k < s.setup->objectives.size(); ++k)
     out += column_name(s.setup->objectives[k]) + (k + 1 < s.setup->objectives.size() ? "," : "\n");
   std::vector<std::size_t> order(front.f.size());
@@ -77,16 +86,32 @@ std::string front_csv(const Study& s, const ParetoFront& front) {
   return out;
 }
 
+// How a curving objective combines its scenarios, for its axis.
+std::string combined(const CurvingProblemSetup& setup) {
+  const std::size_t n = setup.scenarios.size();
+  if (n == 1) return "";
+  switch (setup.aggregate) {
+    case Aggregate::weighted_sum: return fmt::format("weighted sum over {} scenarios; ", n);
+    case Aggregate::mean: return fmt::format("mean over {} scenarios; ", n);
+    case Aggregate::worst_case: return fmt::format("worst of {} scenarios; ", n);
+    case Aggregate::percentile: return fmt::format("{:g}th percentile of {} scenarios; ", setup.percentile, n);
+    case Aggregate::ks: return fmt::format("smooth maximum of {} scenarios; ", n);
+  }
+  return "";
+}
+
 // The first two objectives against each other, the baseline and the named designs marked.
-std::string plot_script(const Study& s) {
+// A curving axis says what its number is: each scenario's metric divided by the base
+// design's, combined over the scenarios, so the base design scores the sum of the weights
+// (2 for two scenarios summed), not 1.
+std::string plot_script(const Study& s, const std::vector<double>& baseline) {
   const auto& o = s.setup->objectives;
-  auto label = [](TradeoffObjective t) {
-    switch (t) {
-      case TradeoffObjective::critical_speed: return std::string("critical speed (m/s)");
-      case TradeoffObjective::wear_work: return std::string("wear work (baseline = 1)");
-      case TradeoffObjective::peak_flange_force: return std::string("peak flange force (baseline = 1)");
-    }
-    return std::string();
+  auto label = [&](std::size_t k) {
+    const TradeoffObjective t = o[k];
+    if (t == TradeoffObjective::critical_speed) return std::string("critical speed (m/s)");
+    return fmt::format("{} relative to the base design\\n({}the base design scores {:.3g})",
+                       t == TradeoffObjective::wear_work ? "wear work" : "peak flange force", combined(*s.setup),
+                       reported(t, baseline[k]));
   };
   const std::size_t nv = s.setup->space.size();
   const std::size_t cx = nv + 1, cy = nv + 2;  // gnuplot columns of the first two objectives
@@ -97,15 +122,15 @@ set datafile separator ','
 set grid
 set output 'front.png.part'
 set multiplot layout 1,2 title "{0}"
-set xlabel '{1}'
-set ylabel '{2}'
-set key top right
+set xlabel "{1}"
+set ylabel "{2}"
+set key below
+set offsets graph 0.08, graph 0.08, graph 0.12, graph 0.12
 plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-dominated designs', \
      'baseline.csv' every ::1 using 2:3 with points pt 5 ps 1.8 lc rgb 'red' title 'base design', \
      'marked.csv' every ::1 using 2:3 with points pt 9 ps 2 lc rgb 'black' title 'compared cars', \
-     '' every ::1 using 2:3:1 with labels offset 0,-1.5 notitle
+     '' every ::1 using 2:3:1 with labels center offset 0,1.1 notitle
 set title 'the front'
-set key bottom right
 set offsets graph 0.08, graph 0.08, graph 0.1, graph 0.05
 plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
      'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes', \
@@ -121,7 +146,7 @@ unset key
 plot 'generations.csv' every ::1 using 1:3 with linespoints pt 7 ps 0.6 lw 2
 unset output
 )",
-                     s.name, label(o[0]), label(o[1]), cx, cy);
+                     s.name, label(0), label(1), cx, cy);
 }
 
 }  // namespace
@@ -183,7 +208,8 @@ int run_pareto(const ParetoArgs& a) {
     dir.write("knee.yaml", design_yaml(s, s.setup->space.values(front.x[kn]),
                                        "The knee of the front of study '" + s.name + "' on its first scenario.",
                                        dir.path()));
-    std::string named = points_header(s) + point_row(s, "knee", front.f[kn]);
+    // The knee and the extremes, a design that is two of them labelled once with both names.
+    std::vector<std::pair<std::string, std::size_t>> named_points{{"knee", kn}};
     nlohmann::json extremes = nlohmann::json::object();
     for (std::size_t k = 0; k < s.setup->objectives.size(); ++k) {
       const std::string name = "best_" + to_string(s.setup->objectives[k]);
@@ -196,8 +222,17 @@ int run_pareto(const ParetoArgs& a) {
                                                      : "lowest " + to_string(s.setup->objectives[k])) +
                                                 ", on its first scenario.",
                                             dir.path()));
-      named += point_row(s, name, front.f[i]);
+      const std::string label = s.setup->objectives[k] == TradeoffObjective::critical_speed
+                                    ? std::string("highest critical speed")
+                                    : "lowest " + std::string(s.setup->objectives[k] == TradeoffObjective::wear_work
+                                                                  ? "wear work"
+                                                                  : "peak flange force");
+      auto same = std::find_if(named_points.begin(), named_points.end(), [&](const auto& p) { return p.second == i; });
+      if (same != named_points.end()) same->first += " = " + label;
+      else named_points.push_back({label, i});
     }
+    std::string named = points_header(s);
+    for (const auto& [label, i] : named_points) named += point_row(s, label, front.f[i]);
     j["extremes"] = extremes;
     j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     dir.write("front.csv", front_csv(s, front));
@@ -206,7 +241,7 @@ int run_pareto(const ParetoArgs& a) {
     dir.write("baseline.csv", points_header(s) + point_row(s, "base design", baseline));
     dir.write("marked.csv", marked_csv);
     dir.write("summary.json", j.dump(2) + "\n");
-    if (!a.no_figures) dir.draw(plot_script(s), {"front.png", "hypervolume.png"});
+    if (!a.no_figures) dir.draw(plot_script(s, baseline), {"front.png", "hypervolume.png"});
     write_html_report(dir.path());
     std::cout << fmt::format("{}: {} non-dominated designs, hypervolume {:.6g} ({} evaluations computed, {} reused, "
                              "{} rank(s)); results in {}\n",

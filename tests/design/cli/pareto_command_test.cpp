@@ -47,7 +47,7 @@ TEST(ParetoCommand, FrontKneeAndResume) {
   EXPECT_GT(s["hypervolume"].get<double>(), 0.0);
   // front.csv: a header and one row per non-dominated design.
   const std::string front = read_text(dir / "run" / "front.csv");
-  EXPECT_EQ(front.substr(0, front.find('\n')), "k_S,k_PX,critical_speed_m_s,wear_work_ratio");
+  EXPECT_EQ(front.substr(0, front.find('\n')), "k_S_N_per_m,k_PX_N_per_m,critical_speed_m_s,wear_work_ratio");  // design values in SI, named so
   EXPECT_EQ(std::count(front.begin(), front.end(), '\n'), s["front_size"].get<long>() + 1);
   ASSERT_EQ(s["marked"].size(), 1u);
   EXPECT_EQ(s["marked"][0]["name"], "conventional truck");
