@@ -62,6 +62,7 @@ add_library(truckopt_design
   input/yaml_document.cpp
   output/evaluation_db.cpp
   output/html_report.cpp
+  output/key_numbers.cpp
   output/report.cpp
   output/run_directory.cpp
   output/run_lock.cpp

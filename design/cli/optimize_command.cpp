@@ -98,9 +98,9 @@ const char* kBeforeAfter = R"(
 set output 'before_after.png.part'
 set multiplot layout 2,1
 set xlabel 'time (s)'
-set ylabel 'lead flange force (kN)'
+set ylabel 'wheelset 1 lateral normal force (kN)'
 plot 'before_after.csv' every ::1 using 1:($2/1000) with lines lw 1.5 title 'baseline', '' every ::1 using 1:($3/1000) with lines lw 1.5 title 'optimised'
-set ylabel 'lead wear number (N)'
+set ylabel 'wheelset 1 wear number (N)'
 plot 'before_after.csv' every ::1 using 1:6 with lines lw 1.5 title 'baseline', '' every ::1 using 1:7 with lines lw 1.5 title 'optimised'
 unset multiplot
 unset output
@@ -124,7 +124,7 @@ set xlabel 'evaluation'
 set ylabel 'objective (the base design scores {:.4g})'
 plot 'history.csv' every ::1 using 1:(strcol(5) eq "ok" ? $2 : NaN) with points pt 7 ps 0.7 title 'evaluated', '' every ::1 using 1:3 with steps lw 2 title 'best so far'{}
 unset output
-)", baseline, failed) + kBeforeAfter;
+)", baseline, failed) + "set yrange [*:*]\n" + kBeforeAfter;
 }
 
 }  // namespace
@@ -169,8 +169,14 @@ int run_optimize(const OptimizeArgs& a) {
     j["best_feasible"] = r.feasible;
     j["evaluations"] = {{"computed", cached.computed()}, {"reused", cached.reused()}};
     nlohmann::json best = nlohmann::json::object();
-    for (std::size_t i = 0; i < values.size(); ++i) best[s.setup->space.variables()[i].name] = values[i];
+    nlohmann::json units = nlohmann::json::object();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const DesignVariable& v = s.setup->space.variables()[i];
+      best[v.name] = values[i];
+      units[v.name] = v.parameter ? si_unit(v.parameter->dimension) : "";
+    }
     j["best_design"] = best;
+    j["best_design_units"] = units;
     // The best design's own numbers per scenario, as `truckopt simulate best.yaml` gives
     // them for the first scenario: its outcome, as evaluated (the solvers return a point
     // they evaluated, so this is the database's record, not a new run).

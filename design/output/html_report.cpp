@@ -1,6 +1,7 @@
 #include "output/html_report.hpp"
 #include "output/run_lock.hpp"
 #include "output/run_directory.hpp"
+#include "output/key_numbers.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -151,7 +152,7 @@ std::string csv_table(const std::string& csv, std::size_t max_rows) {
 const char* kStyle = R"(body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1100px;color:#222;padding:0 1em}
 h1{font-size:1.5em}h2{font-size:1.15em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}
 table{border-collapse:collapse;font-size:.85em}td,th{border:1px solid #ddd;padding:.25em .5em;text-align:right;white-space:nowrap}
-th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}.scroll{overflow-x:auto}
+th{background:#f3f3f3}table.key th{white-space:normal;max-width:9em}table.key td{white-space:normal}td:first-child,th:first-child{text-align:left}.scroll{overflow-x:auto}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #eee}figcaption{font-size:.85em;color:#555}
 pre{background:#f7f7f7;padding:1em;overflow-x:auto;font-size:.8em}.note{color:#666;font-size:.85em}
 .status-ok{color:#075}.status-bad{color:#a00})";
@@ -180,15 +181,20 @@ bool write_html_report(const std::string& run_dir) {
       const std::string st = summary["status"].get<std::string>();
       h += fmt::format("<p>Status: <b class={}>{}</b></p>\n", st == "ok" ? "status-ok" : "status-bad", escape(st));
     }
-    // Key numbers: the summary's scalars, then its arrays of objects as tables.
+    // What a designer judges first (key_numbers.hpp), then every number of the summary:
+    // its scalars, then its arrays of objects as tables.
+    const std::string key = key_numbers_html(summary);
+    h += key;
     std::vector<std::pair<std::string, std::string>> flat;
     flatten(summary, "", flat);
-    h += "<h2>Key numbers</h2>\n<table>";
+    h += std::string("<h2>All numbers</h2>\n<details") + (key.empty() ? " open" : "") +
+         "><summary>summary.json, every scalar (SI)</summary>\n<table>";
     for (const auto& [k, v] : flat)
       if (k != "status") h += "<tr><th>" + escape(k) + "</th><td>" + escape(v) + "</td></tr>\n";
     h += "</table>\n";
     for (const auto& [k, v] : summary.items())
-      if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h2>" + escape(k) + "</h2>\n" + object_table(v);
+      if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h3>" + escape(k) + "</h3>\n" + object_table(v);
+    h += "</details>\n";
 
     std::vector<fs::path> files;
     // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
