@@ -1,8 +1,10 @@
 #include "cli/sweep_command.hpp"
 #include "cli/sweep_plots.hpp"
+#include "cli/progress.hpp"
 #include "cli/failure.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <cmath>
@@ -326,6 +328,7 @@ int run_sweep(const StudyArgs& args) {
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<PointResult> results(s.points.size());
+  std::atomic<std::size_t> finished{0};
   parallel_for(s.points.size(), s.threads, [&](std::size_t i) {
     const CurveEntryCase& c = cases[i];
     const FreightCar car = c.make_car();
@@ -340,8 +343,11 @@ int run_sweep(const StudyArgs& args) {
     out.sim_time = r.sim_time;
     out.wall_time = r.wall_time;
     if (!s.keep.empty()) out.kept = std::move(r.samples);
-    std::cerr << fmt::format("truckopt: point {}/{} ({}): {}\n", i + 1, s.points.size(),
-                             s.points[i].label(), r.status == RunStatus::ok ? "ok" : r.message);
+    const std::size_t done = ++finished;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << fmt::format("truckopt: point {}/{} ({}): {}; {} of {} done, {:.1f} s{}\n", i + 1, s.points.size(),
+                             s.points[i].label(), r.status == RunStatus::ok ? "ok" : r.message, done, s.points.size(), t,
+                             time_left(done, s.points.size(), t));
   });
   try {
     RunDirectory dir(args.out, "study");
