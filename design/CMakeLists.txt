@@ -42,6 +42,7 @@ add_library(truckopt_design
   input/case_source.cpp
   input/catalog.cpp
   input/case_schema.cpp
+  input/format_keys.cpp
   input/input_limits.cpp
   input/input_notes.cpp
   input/case_writer.cpp
@@ -51,6 +52,7 @@ add_library(truckopt_design
   input/geometry_plausibility.cpp
   input/profile_io.cpp
   input/profile_table.cpp
+  input/reference_pages.cpp
   input/study.cpp
   input/study_identity.cpp
   input/trace_io.cpp

@@ -13,6 +13,7 @@
 #include "output/run_directory.hpp"
 #include "input/input_limits.hpp"
 #include "input/case_source.hpp"
+#include "input/format_keys.hpp"
 #include "input/study.hpp"
 #include "input/trace_io.hpp"
 
@@ -44,7 +45,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);
   Section root(root_node, "", path);
-  root.expect({"name", "base", "parameters", "scenarios", "fit", "threads"});  // the first unknown key is the error
+  root.expect(format_section_keys("calibration", ""));  // the first unknown key is the error
   CalibrationStudy s;
   s.name = root.text_or("name", "calibration");
   const CaseDocument base = load_case_document(root.text("base"), case_directory(path));
@@ -59,7 +60,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   std::vector<std::string> names, paths;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section v(list[i], "parameters[" + std::to_string(i) + "]", path);
-    v.expect({"name", "path", "lower", "upper", "scale", "start", "truth"});
+    v.expect(format_section_keys("calibration", "parameters[]"));
     DesignVariable dv = read_design_variable(v, s.car, "linear");
     refuse_duplicate(v, "path", dv.path, paths, "parameter path");
     refuse_duplicate(v, "name", dv.name, names, "parameter");
@@ -81,7 +82,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
   std::vector<std::string> scenario_names;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     Section sc(scenarios[i], "scenarios[" + std::to_string(i) + "]", path);
-    sc.expect({"name", "base", "set", "trace", "sigma"});
+    sc.expect(format_section_keys("calibration", "scenarios[]"));
     std::vector<std::string> sets;
     const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     if (i == 0) s.first_sets = sets;
@@ -117,6 +118,7 @@ CalibrationStudy read_calibration(const std::string& path, const std::vector<std
 
   if (root.has("fit")) {
     Section f = root.child("fit");
+    f.expect(format_section_keys("calibration", "fit"));
     const std::string loss = f.text_or("loss", "huber");
     if (loss == "none") s.options.loss = RobustLoss::none;
     else if (loss == "huber") s.options.loss = RobustLoss::huber;

@@ -11,6 +11,7 @@
 
 #include "input/case_source.hpp"
 #include "input/catalog.hpp"
+#include "input/reference_pages.hpp"
 #include "input/key_suggestion.hpp"
 #include "cli/failure.hpp"
 #include "cli/number_option.hpp"
@@ -140,6 +141,10 @@ int run(int argc, char** argv) {
   std::string report_dir;
   report->add_option("run", report_dir, "run folder")->required();
 
+  CLI::App* reference = app.add_subcommand("reference", "Print the reference page of an input format (Markdown)");
+  std::string reference_name;
+  reference->add_option("format", reference_name, "case, study, sweep, calibration or files")->required();
+
   CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
   std::string entry;
   cat->add_option("name", entry, "case to print, its paths made absolute so the copy runs anywhere; any command "
@@ -181,6 +186,16 @@ int run(int argc, char** argv) {
       return 2;
     }
     std::cout << truckopt::catalog_text_to_copy(entry);
+    return 0;
+  }
+  if (*reference) {
+    const auto& names = truckopt::reference_page_names();
+    if (std::find(names.begin(), names.end(), reference_name) == names.end()) {
+      std::cerr << "truckopt: no reference page '" << reference_name << "'" << truckopt::did_you_mean(reference_name, names)
+                << " (expected case, study, sweep, calibration or files)\n";
+      return 2;
+    }
+    std::cout << truckopt::reference_page(reference_name);
     return 0;
   }
   if (*report) return truckopt::run_report(report_dir);

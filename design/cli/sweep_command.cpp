@@ -1,6 +1,7 @@
 #include "cli/sweep_command.hpp"
 #include "cli/sweep_plots.hpp"
 #include "cli/progress.hpp"
+#include "input/format_keys.hpp"
 #include "cli/failure.hpp"
 
 #include <algorithm>
@@ -66,6 +67,7 @@ std::vector<std::string> read_values(Section& grid, const std::string& key) {
     }
   } else if (v.IsMap()) {
     Section r(v, grid.full(key), grid.source());
+    r.expect(format_section_keys("sweep", "values"));
     const double from = r.quantity("from", dim::none, Bound::any);
     const double to = r.quantity("to", dim::none, Bound::any);
     if (!r.has("count")) r.fail("count", v, "missing");
@@ -134,7 +136,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
   YAML::Node doc = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(doc, o, path);
   Section root(doc, "", path);
-  root.expect({"name", "base", "set", "grid", "list", "keep", "plots", "threads"});  // the first unknown key is the error
+  root.expect(format_section_keys("sweep", ""));  // the first unknown key is the error
   Sweep s;
   s.source = path;
   s.name = root.text("name");
@@ -210,6 +212,7 @@ Sweep read_sweep(const std::string& path, const std::vector<std::string>& overri
     if (!plots.IsSequence()) root.fail("plots", plots, "expected a list of plots");
     for (std::size_t i = 0; i < plots.size(); ++i) {
       Section p(plots[i], fmt::format("plots[{}]", i), path);
+      p.expect(format_section_keys("sweep", "plots[]"));
       SweepPlot plot;
       if (p.has("history")) {
         plot.history = names(p, "history", [&](const std::string& c) { return listed(s.keep, c); },

@@ -32,6 +32,20 @@ IrregularityChannel read_channel(Section& s, const char* key, const YAML::Node& 
   return IrregularityChannel::cross_level;
 }
 
+}  // namespace
+
+const std::vector<std::pair<const char*, std::vector<std::string>>>& irregularity_source_keys() {
+  static const std::vector<std::pair<const char*, std::vector<std::string>>> k = {
+      {"file", {"file", "lateral_positive", "cross_level_positive", "chord", "shortest", "longest"}},
+      {"fra_class", {"fra_class", "seed", "start", "length", "spacing", "shortest", "longest", "channels", "fade"}},
+      {"samples", {"samples"}},
+      {"shape", {"shape", "channel", "rail", "amplitude", "wavelength", "count", "start"}},
+  };
+  return k;
+}
+
+namespace {
+
 IrregularitySamples read_file(Section& s, const std::string& base_dir) {
   const std::string path = resolve_path(base_dir, s.text("file"));
   GeometryConventions c;
@@ -143,17 +157,22 @@ std::shared_ptr<const TrackIrregularity> read_irregularities(const YAML::Node& l
   std::vector<IrregularitySamples> sources;
   for (std::size_t k = 0; k < list.size(); ++k) {
     Section s(list[k], fmt::format("track.irregularities[{}]", k), source);
+    const auto keys = [](const char* kind) {
+      for (const auto& [k, list] : irregularity_source_keys())
+        if (std::string(k) == kind) return list;
+      throw std::logic_error("broken invariant: no irregularity source kind");
+    };
     if (s.has("file")) {
-      s.expect({"file", "lateral_positive", "cross_level_positive", "chord", "shortest", "longest"});
+      s.expect(keys("file"));
       sources.push_back(read_file(s, base_dir));
     } else if (s.has("fra_class")) {
-      s.expect({"fra_class", "seed", "start", "length", "spacing", "shortest", "longest", "channels", "fade"});
+      s.expect(keys("fra_class"));
       sources.push_back(read_fra(s));
     } else if (s.has("samples")) {
-      s.expect({"samples"});
+      s.expect(keys("samples"));
       sources.push_back(read_samples(s));
     } else if (s.has("shape")) {
-      s.expect({"shape", "channel", "rail", "amplitude", "wavelength", "count", "start"});
+      s.expect(keys("shape"));
       sources.push_back(read_perturbation(s));
     } else {
       throw ConfigError(where(source, list[k]) + ": key 'track.irregularities': each source has a file, a fra_class, a shape or samples");

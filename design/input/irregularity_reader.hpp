@@ -31,6 +31,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "input/yaml_section.hpp"
 #include "track_irregularity.hpp"
@@ -40,5 +42,9 @@ namespace truckopt {
 // The irregularities of track.irregularities (a YAML sequence), or nullptr when absent.
 std::shared_ptr<const TrackIrregularity> read_irregularities(const YAML::Node& list, const std::string& source,
                                                              const std::string& base_dir);
+
+// The keys of each kind of source (named by the key that makes it: file, fra_class, samples,
+// shape): what the reader accepts, and the reference page lists.
+const std::vector<std::pair<const char*, std::vector<std::string>>>& irregularity_source_keys();
 
 }  // namespace truckopt

@@ -5,6 +5,7 @@
 
 #include "input/case_schema.hpp"
 #include "input/case_source.hpp"
+#include "input/format_keys.hpp"
 #include "input/catalog.hpp"
 #include "mpi_evaluation.hpp"
 #include "input/yaml_section.hpp"
@@ -66,6 +67,7 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
     if (!m.IsSequence()) root.fail("marked", m, "expected a list of {name, base}");
     for (std::size_t i = 0; i < m.size(); ++i) {
       Section c(m[i], "marked[" + std::to_string(i) + "]", path);
+      c.expect(format_section_keys("study", "marked[]"));
       const std::string base = c.text("base");
       const CaseDocument doc = load_case_document(base, case_directory(path));
       s.marked.push_back({c.text_or("name", base), read_case(doc.root, doc.source, &contacts).vehicle});
@@ -73,6 +75,7 @@ void read_tradeoff(Section& root, const std::string& path, const std::vector<Sce
     }
   }
   Section p = root.child("pareto");
+  p.expect(format_section_keys("study", "pareto"));
   const std::string alg = p.text_or("algorithm", to_string(s.pareto.algorithm));
   if (!parse_multi_objective_algorithm(alg, s.pareto.algorithm))
     p.fail("algorithm", p.raw("algorithm"), "expected nsga2, moead or nspso");
@@ -204,12 +207,8 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);
   Section root(root_node, "", path);
-  // Every key of the format, so that the first unknown one is the error.
-  std::vector<std::string> keys = {"name", "base", "design", "scenarios", "l_over_v", "threads"};
-  for (const char* k : kind == StudyKind::optimize ? std::vector<const char*>{"objective", "critical_speed", "solver"}
-                                                   : std::vector<const char*>{"objectives", "aggregate", "marked", "pareto"})
-    keys.push_back(k);
-  root.expect(keys);
+  // Every key of the format (format_keys.hpp), so that the first unknown one is the error.
+  root.expect(format_section_keys("study", "", kind == StudyKind::optimize ? "optimize" : "pareto"));
   Study s;
   s.name = root.text_or("name", "study");
   const CaseDocument base = load_case_document(root.text("base"), case_directory(path));
@@ -226,7 +225,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   std::vector<std::string> names, paths;
   for (std::size_t i = 0; i < design.size(); ++i) {
     Section v(design[i], "design[" + std::to_string(i) + "]", path);
-    v.expect({"name", "path", "lower", "upper", "scale"});
+    v.expect(format_section_keys("study", "design[]"));
     vars.push_back(read_design_variable(v, base_case.vehicle, "linear"));
     refuse_duplicate(v, "path", vars.back().path, paths, "design variable path");
     refuse_duplicate(v, "name", vars.back().name, names, "design variable");
@@ -240,7 +239,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   std::vector<std::string> scenario_names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     Section sc(list[i], "scenarios[" + std::to_string(i) + "]", path);
-    sc.expect({"name", "base", "set", "weight"});
+    sc.expect(format_section_keys("study", "scenarios[]"));
     std::vector<std::string> sets;
     const CurveEntryCase c = read_scenario_case(sc, s.base, s.base_source, path, sets, &contacts);
     Scenario x = make_scenario(sc.text_or("name", "scenario " + std::to_string(i + 1)), c);
@@ -260,6 +259,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   if (kind == StudyKind::optimize) {
     if (root.has("objective")) {
       Section obj = root.child("objective");
+      obj.expect(format_section_keys("study", "objective"));
       const std::string metric = obj.text_or("metric", "wear_work");
       if (metric != "wear_work" && metric != "peak_flange_force")
         obj.fail("metric", obj.raw("metric"), "expected wear_work or peak_flange_force");
@@ -270,6 +270,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     }
     if (root.has("critical_speed")) {
       Section cs = root.child("critical_speed");
+      cs.expect(format_section_keys("study", "critical_speed"));
       setup->target_speed = cs.quantity("target", dim::speed, Bound::positive);
       const std::string t = cs.text_or("treatment", "penalty");
       if (t != "penalty" && t != "constraint")
@@ -285,6 +286,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   }
   if (root.has("l_over_v")) {  // the 50 ms sustained wheel L/V (AAR Chapter XI practice)
     Section lv = root.child("l_over_v");
+    lv.expect(format_section_keys("study", "l_over_v"));
     setup->l_over_v_limit = lv.quantity("limit", dim::none, Bound::positive);
     const std::string t = lv.text_or("treatment", "penalty");
     if (t != "penalty" && t != "constraint")
@@ -300,6 +302,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
   s.setup = setup;
   if (kind == StudyKind::optimize && root.has("solver")) {
     Section so = root.child("solver");
+    so.expect(format_section_keys("study", "solver"));
     const std::string alg = so.text_or("algorithm", to_string(s.solver.algorithm));
     s.ipopt = alg == "ipopt";
     if (!s.ipopt && !parse_nlopt_algorithm(alg, s.solver.algorithm))
