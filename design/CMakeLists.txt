@@ -25,6 +25,7 @@ add_custom_target(truckopt_git_revision
 
 add_library(truckopt_design
   cli/calibrate_command.cpp
+  cli/compare_command.cpp
   cli/contact_command.cpp
   cli/failure.cpp
   cli/interrupt.cpp

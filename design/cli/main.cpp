@@ -15,6 +15,7 @@
 #include "input/key_suggestion.hpp"
 #include "cli/failure.hpp"
 #include "cli/number_option.hpp"
+#include "cli/compare_command.hpp"
 #include "cli/contact_command.hpp"
 #include "output/html_report.hpp"
 #include "mpi_evaluation.hpp"
@@ -137,6 +138,13 @@ int run(int argc, char** argv) {
                               truckopt::dim::time);
   synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
+  truckopt::CompareArgs cmp;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Several simulate runs side by side: key numbers and the lead wheelset's histories overlaid");
+  compare->add_option("runs", cmp.runs, "simulate run folders, two or more")->required();
+  compare->add_option("--out", cmp.out, "output folder (default: a new folder under runs/)");
+  compare->add_flag("--no-figures", cmp.no_figures, "skip the gnuplot figures");
+
   CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");
   std::string report_dir;
   report->add_option("run", report_dir, "run folder")->required();
@@ -199,6 +207,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (*report) return truckopt::run_report(report_dir);
+  if (*compare) return truckopt::run_compare(cmp);
   if (*contact) return truckopt::run_contact(con);
   if (*stability) return truckopt::run_stability(st);
   if (*optimize) return truckopt::run_optimize(op);

@@ -121,6 +121,8 @@ std::string plot_script(const Study& s, const std::vector<double>& baseline) {
 set datafile separator ','
 set grid
 set output 'front.png.part'
+set format x '%.6g'
+set format y '%.6g'
 set multiplot layout 1,2 title "{0}"
 set xlabel "{1}"
 set ylabel "{2}"

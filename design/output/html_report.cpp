@@ -208,7 +208,7 @@ bool write_html_report(const std::string& run_dir) {
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    for (const char* table : {"points.csv", "front.csv", "generations.csv"})
+    for (const char* table : {"compare.csv", "points.csv", "front.csv", "generations.csv"})
       if (fs::exists(dir / table))
         h += "<h2>" + std::string(table) + "</h2>\n" + csv_table(read_file(dir / table), 60);
 
