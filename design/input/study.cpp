@@ -349,6 +349,10 @@ std::string case_yaml(const YAML::Node& base, const std::string& base_source, co
     apply_override(doc, vars[i].path + "=" + fmt::format("{:.17g}{}", values[i], unit), "study");
   }
   move_case_paths(doc, case_directory(base_source), out_dir);
+  // Its title says which design it is: the base case's name alone would claim the base car.
+  const std::string what = !comment.empty() && comment.back() == '.' ? comment.substr(0, comment.size() - 1) : comment;
+  const std::string base_name = doc["name"] && doc["name"].IsScalar() ? doc["name"].Scalar() : "";
+  doc["name"] = base_name.empty() ? what : what + " (" + base_name + ")";
   YAML::Emitter e;
   e << YAML::Comment(comment);
   e << doc;
