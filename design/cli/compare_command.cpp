@@ -60,8 +60,8 @@ std::vector<Row> rows_of(const std::vector<Run>& runs) {
   add("status", [](const json& s) { return s.value("status", "") == "ok" ? std::string("ok") : std::string("stopped"); });
   add("speed (m/s)", [](const json& s) { return fmt::format("{:.3f}", num(s, "speed_mps")); });
   add("degree of curve (deg)", [](const json& s) { return fmt::format("{:.2f}", num(s["curve"], "degree_of_curve_deg")); });
-  add("peak lateral normal force, car (kN)", [](const json& s) { return fmt::format("{:.3f}", num(s, "peak_flange_force_N") / 1000); });
-  add("wear work, car (J)", [](const json& s) { return fmt::format("{:.1f}", num(s, "total_wear_work_J")); });
+  add("car: peak lateral normal force (kN)", [](const json& s) { return fmt::format("{:.3f}", num(s, "peak_flange_force_N") / 1000); });
+  add("car: wear work (J)", [](const json& s) { return fmt::format("{:.1f}", num(s, "total_wear_work_J")); });
   for (int w = 0; w < 4; ++w) {
     const auto per = [w](const char* key, double factor, const char* format) {
       return [=](const json& s) {
