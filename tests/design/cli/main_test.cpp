@@ -112,3 +112,27 @@ TEST(Main, OptionsTakeUnitsAndABareNumberSaysWhichItAssumed) {
 }  // namespace
 }  // namespace truckopt
 #endif
+
+#ifdef TRUCKOPT_EXE
+namespace truckopt {
+namespace {
+
+// `simulate worn` failed ("cannot open file") where a study's `base: worn` worked.
+TEST(Main, EveryCommandThatTakesACaseTakesACatalogName) {
+  const testing::TempFolder dir;
+  for (const std::string& command : {"simulate radial --no-figures", "stability radial --no-figures --speeds 10:40:4",
+                                     "synth radial --channels ws1_aoa"}) {
+    SCOPED_TRACE(command);
+    const testing::CliResult r = testing::run_cli(command + " --out " + (dir / "run").string(), dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::filesystem::remove_all(dir / "run");
+  }
+  const testing::CliResult typo = testing::run_cli("simulate wron --out " + (dir / "run").string(), dir);
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("no catalog case 'wron'"), std::string::npos) << typo.err;
+  EXPECT_NE(typo.err.find("(did you mean 'worn'?)"), std::string::npos) << typo.err;
+}
+
+}  // namespace
+}  // namespace truckopt
+#endif
