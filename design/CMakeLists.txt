@@ -27,6 +27,7 @@ add_library(truckopt_design
   cli/calibrate_command.cpp
   cli/compare_command.cpp
   cli/contact_command.cpp
+  cli/evaluate_command.cpp
   cli/failure.cpp
   cli/interrupt.cpp
   cli/optimize_command.cpp

@@ -16,6 +16,7 @@
 #include "cli/failure.hpp"
 #include "cli/number_option.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/evaluate_command.hpp"
 #include "cli/contact_command.hpp"
 #include "output/html_report.hpp"
 #include "mpi_evaluation.hpp"
@@ -138,6 +139,14 @@ int run(int argc, char** argv) {
                               truckopt::dim::time);
   synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
 
+  truckopt::EvaluateArgs ev;
+  CLI::App* evaluate = app.add_subcommand(
+      "evaluate", "One design of a study as JSON, for an optimiser that runs a program per design (Dakota, OpenMDAO)");
+  evaluate->add_option("study", ev.study, "study YAML (optimize or pareto)")->required();
+  evaluate->add_option("--params", ev.params, "the design: JSON of variables by name, SI or with units")->required();
+  evaluate->add_option("--set", ev.overrides, "override a key of the study")->take_all();
+  evaluate->add_option("--out", ev.out, "the answer's JSON file (default: stdout)");
+
   truckopt::CompareArgs cmp;
   CLI::App* compare = app.add_subcommand(
       "compare", "Several simulate runs side by side: key numbers and the lead wheelset's histories overlaid");
@@ -208,6 +217,7 @@ int run(int argc, char** argv) {
   }
   if (*report) return truckopt::run_report(report_dir);
   if (*compare) return truckopt::run_compare(cmp);
+  if (*evaluate) return truckopt::run_evaluate(ev);
   if (*contact) return truckopt::run_contact(con);
   if (*stability) return truckopt::run_stability(st);
   if (*optimize) return truckopt::run_optimize(op);

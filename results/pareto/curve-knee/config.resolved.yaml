@@ -1,5 +1,5 @@
 # Every parameter of this run, in SI units; this file can be run again.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The knee of the front of study 'radial truck, critical speed against wear work' on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 1341.471558

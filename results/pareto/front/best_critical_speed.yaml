@@ -1,5 +1,5 @@
 # The design of the front of study 'radial truck, critical speed against wear work' with the highest critical speed, on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The design of the front of study 'radial truck, critical speed against wear work' with the highest critical speed, on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459392.7567759824
+    longitudinal_stiffness: 1459392.7567759824 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 573155942.38156629
+    lateral_stiffness: 573155942.38156629 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459522.638270743
-    bending_stiffness: 13569.486109710557
+    shear_stiffness: 1459522.638270743 N/m
+    bending_stiffness: 13569.486109710557 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -1,5 +1,5 @@
 # The design of the front of study 'radial truck, critical speed against wear work' with the lowest wear_work, on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The design of the front of study 'radial truck, critical speed against wear work' with the lowest wear_work, on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459423.2505996972
+    longitudinal_stiffness: 1459423.2505996972 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 1489469.9974494239
+    lateral_stiffness: 1489469.9974494239 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460366.0434668448
-    bending_stiffness: 13592.465136866384
+    shear_stiffness: 1460366.0434668448 N/m
+    bending_stiffness: 13592.465136866384 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

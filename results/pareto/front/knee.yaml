@@ -1,5 +1,5 @@
 # The knee of the front of study 'radial truck, critical speed against wear work' on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The knee of the front of study 'radial truck, critical speed against wear work' on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.4810503114
+    longitudinal_stiffness: 1459390.4810503114 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 3729007.967371081
+    lateral_stiffness: 3729007.967371081 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459870.9288162561
-    bending_stiffness: 13562.303565592891
+    shear_stiffness: 1459870.9288162561 N/m
+    bending_stiffness: 13562.303565592891 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

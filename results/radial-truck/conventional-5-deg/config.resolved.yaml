@@ -1,5 +1,5 @@
 # Every parameter of this run, in SI units; this file can be run again.
-name: baseline 2.5 degree curve entry, viscous secondary (thesis Table 1)
+name: baseline 2.5 degree curve entry, viscous secondary (thesis Table 1) (with track.degree_of_curve=5 deg)
 vehicle:
   wheelset:
     mass: 1117.892965

@@ -1,5 +1,5 @@
 # Every parameter of this run, in SI units; this file can be run again.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The optimised design of study 'radial truck for curving, critical speed above 35 m/s' on its first scenario (radial truck 2.5 degree curve entry, viscous secondary) (with track.degree_of_curve=5 deg)
 vehicle:
   wheelset:
     mass: 1341.471558

@@ -1,5 +1,5 @@
 # The optimised design of study 'radial truck for curving, critical speed above 35 m/s' on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The optimised design of study 'radial truck for curving, critical speed above 35 m/s' on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.2937206363
+    longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 68531191.727972031
+    lateral_stiffness: 68531191.727972031 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459390.2937206363
-    bending_stiffness: 13558.179483314003
+    shear_stiffness: 1459390.2937206363 N/m
+    bending_stiffness: 13558.179483314003 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
