@@ -10,7 +10,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)  # Debian's Ipopt 3.11 has no CMake config
 add_library(truckopt_problems curving_problem.cpp design_space.cpp evaluation_store.cpp
   evaluator.cpp ipopt_solver.cpp nlopt_solver.cpp outcome.cpp pagmo_solver.cpp pagmo_module_loader.cpp
-  problem.cpp mpi_evaluation.cpp calibration.cpp parallel.cpp regimes.cpp)
+  problem.cpp mpi_evaluation.cpp calibration.cpp parallel.cpp regimes.cpp sensitivity.cpp)
 target_include_directories(truckopt_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(truckopt_problems PUBLIC truckopt_objectives Threads::Threads ${CMAKE_DL_LIBS}
                       PRIVATE NLopt::nlopt PkgConfig::IPOPT MPI::MPI_CXX Ceres::ceres)

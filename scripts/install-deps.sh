@@ -14,6 +14,7 @@ packages=(
   coinor-libipopt-dev    # problems/: Ipopt
   libpagmo-dev           # problems/: multi-objective (NSGA-II, MOEA/D, NSPSO)
   libceres-dev           # problems/: calibration (Ceres Solver)
+  libboost-dev           # problems/: Sobol quasi-random points for sensitivity analysis
   libsundials-dev        # model/integrators: the stiff integrator (CVODE)
   libopenmpi-dev openmpi-bin  # problems/: evaluation across machines (mpirun)
   libgtest-dev           # tests/
