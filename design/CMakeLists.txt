@@ -33,6 +33,7 @@ add_library(truckopt_design
   cli/optimize_command.cpp
   cli/pareto_command.cpp
   cli/progress.cpp
+  cli/sensitivity_command.cpp
   cli/simulate_command.cpp
   cli/regime_command.cpp
   cli/stability_command.cpp

@@ -46,11 +46,16 @@ MorrisIndices morris_indices(const MorrisDesign& d, const std::vector<double>& f
   for (int t = 0; t < d.trajectories; ++t)
     for (std::size_t s = 0; s < k; ++s) {
       const std::size_t at = static_cast<std::size_t>(t) * (k + 1) + s, step = static_cast<std::size_t>(t) * k + s;
-      effects[static_cast<std::size_t>(d.moved[step])].push_back((f[at + 1] - f[at]) / d.step[step]);
+      if (std::isfinite(f[at]) && std::isfinite(f[at + 1]))  // a failed design leaves its effects out
+        effects[static_cast<std::size_t>(d.moved[step])].push_back((f[at + 1] - f[at]) / d.step[step]);
     }
   MorrisIndices m;
   for (const std::vector<double>& e : effects) {
     const double n = static_cast<double>(e.size());
+    if (e.empty()) {
+      m.mu.push_back(NAN), m.mu_star.push_back(NAN), m.sigma.push_back(NAN);
+      continue;
+    }
     double mean = 0, abs_mean = 0;
     for (double x : e) mean += x / n, abs_mean += std::abs(x) / n;
     double ss = 0;
@@ -127,16 +132,27 @@ double percentile(std::vector<double> v, double q) {
 SobolIndices sobol_indices(const SobolDesign& d, const std::vector<double>& f, int bootstrap, std::uint64_t seed) {
   if (f.size() != d.points.size()) throw std::invalid_argument("sobol: an output per point");
   const std::size_t n = static_cast<std::size_t>(d.samples), k = static_cast<std::size_t>(d.factors);
-  std::vector<std::size_t> all(n);
-  std::iota(all.begin(), all.end(), 0);
+  // The rows whose every point ran (a failed design is NaN): the estimators need all k + 2.
+  std::vector<std::size_t> all;
+  for (std::size_t j = 0; j < n; ++j) {
+    bool whole = true;
+    for (std::size_t m = 0; m < k + 2; ++m) whole = whole && std::isfinite(f[m * n + j]);
+    if (whole) all.push_back(j);
+  }
   SobolIndices s;
+  s.rows = all.size();
+  if (all.size() < 2) {
+    s.first.assign(k, NAN), s.total.assign(k, NAN), s.first_low.assign(k, NAN), s.first_high.assign(k, NAN);
+    s.total_low.assign(k, NAN), s.total_high.assign(k, NAN);
+    return s;
+  }
   estimate(d, f, all, s.first, s.total, s.variance);
   std::vector<std::vector<double>> firsts(k), totals(k);
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
-  std::vector<std::size_t> rows(n);
+  std::uniform_int_distribution<std::size_t> pick(0, all.size() - 1);
+  std::vector<std::size_t> rows(all.size());
   for (int b = 0; b < bootstrap; ++b) {
-    for (std::size_t& r : rows) r = pick(rng);
+    for (std::size_t& r : rows) r = all[pick(rng)];
     std::vector<double> fi, ti;
     double v;
     estimate(d, f, rows, fi, ti, v);

@@ -38,7 +38,8 @@ MorrisDesign morris_design(int factors, int trajectories, int levels, std::uint6
 struct MorrisIndices {
   std::vector<double> mu, mu_star, sigma;  // per factor, in the output's units
 };
-// `outputs[p]` is one output at design.points[p].
+// `outputs[p]` is one output at design.points[p]; NaN for a design that failed, whose
+// effects are left out.
 MorrisIndices morris_indices(const MorrisDesign& design, const std::vector<double>& outputs);
 
 struct SobolDesign {
@@ -52,6 +53,7 @@ struct SobolIndices {
   std::vector<double> first, total;                        // per factor
   std::vector<double> first_low, first_high, total_low, total_high;  // 95 % bootstrap
   double variance = 0.0;
+  std::size_t rows = 0;  // of the N whose every point ran (failed designs leave theirs out)
 };
 SobolIndices sobol_indices(const SobolDesign& design, const std::vector<double>& outputs, int bootstrap,
                            std::uint64_t seed);

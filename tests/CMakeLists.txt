@@ -49,7 +49,7 @@ truckopt_test_executable(truckopt_problems_tests SOURCES ${PROBLEMS_TESTS} LIBRA
   SLOW "ParetoFront.PagmosZdtProblemsReach95PercentOfTheTrueHypervolume:Calibration.*")
 truckopt_test_executable(truckopt_design_tests
   SOURCES ${DESIGN_TESTS} LIBRARIES truckopt_design
-  SLOW "CalibrateCommand.*:ParetoCommand.*:OptimizeCommand.*:Chapter3/ThesisStudy.*:Tutorial.*:EvaluateCommand.ItsAnswer*")
+  SLOW "CalibrateCommand.*:ParetoCommand.*:OptimizeCommand.*:Chapter3/ThesisStudy.*:Tutorial.*:EvaluateCommand.ItsAnswer*:SensitivityCommand.*")
 
 # The CLI tests run the real executable.
 add_dependencies(truckopt_design_tests truckopt)

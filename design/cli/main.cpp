@@ -27,6 +27,7 @@
 #include "input/case_reader.hpp"
 #include "output/run_directory.hpp"
 #include "output/report.hpp"
+#include "cli/sensitivity_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/regime_command.hpp"
 #include "cli/sweep_command.hpp"
@@ -116,12 +117,14 @@ int run(int argc, char** argv) {
     c->add_flag("--no-figures", a.no_figures, "skip the gnuplot figures");
     return c;
   };
-  truckopt::StudyArgs op, pa, ca, sw;
+  truckopt::StudyArgs op, pa, ca, sw, se;
   CLI::App* optimize = study_command("optimize", "Search a truck design over a scenario set", op, true);
   CLI::App* pareto = study_command(
       "pareto", "The front of a trade-off (critical speed against curving) over a design space", pa, true);
   CLI::App* sweep = study_command(
       "study", "A parameter sweep: a case over a list or grid of settings, in parallel", sw, false);
+  CLI::App* sensitivity = study_command(
+      "sensitivity", "Which design variables matter: Morris screening or Sobol indices over a study's space", se, true);
   CLI::App* calibrate =
       study_command("calibrate", "Fit friction (or any) parameters to reference traces with Ceres", ca, false);
 
@@ -225,6 +228,7 @@ int run(int argc, char** argv) {
   if (*synth) return truckopt::run_synth(sy);
   if (*calibrate) return truckopt::run_calibrate(ca);
   if (*sweep) return truckopt::run_sweep(sw);
+  if (*sensitivity) return truckopt::run_sensitivity(se);
   if (*regime) return truckopt::run_regime(reg);
   return truckopt::run_simulate(sim);
 }

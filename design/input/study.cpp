@@ -312,6 +312,25 @@ Study read_study(const std::string& path, const std::vector<std::string>& overri
     s.solver.seed = so.whole_number_or("seed", 0, kMaxSeed, s.solver.seed);
     so.finish();
   }
+  if (root.has("sensitivity")) {  // for truckopt sensitivity (the other commands leave it)
+    Section se = root.child("sensitivity");
+    se.expect(format_section_keys("study", "sensitivity"));
+    SensitivityOptions& o = s.sensitivity;
+    o.method = se.choice("method", {"morris", "sobol"}, o.method);
+    o.trajectories = se.whole_number_or("trajectories", 2, 10000, o.trajectories);
+    o.levels = se.whole_number_or("levels", 2, 100, o.levels);
+    if (o.levels % 2) se.fail("levels", se.raw("levels"), "expected an even number of levels");
+    o.samples = se.whole_number_or("samples", 2, 1 << 20, o.samples);
+    o.bootstrap = se.whole_number_or("bootstrap", 0, 100000, o.bootstrap);
+    o.seed = se.whole_number_or("seed", 0, kMaxSeed, o.seed);
+    const double evaluations = o.method == "morris" ? double(o.trajectories) * (s.setup->space.size() + 1)
+                                                    : double(o.samples) * (s.setup->space.size() + 2);
+    if (evaluations > double(kMaxEvaluations))
+      se.fail(o.method == "morris" ? "trajectories" : "samples",
+              se.raw(o.method == "morris" ? "trajectories" : "samples"),
+              fmt::format("{:.0f} evaluations, more than the limit of {} a run", evaluations, kMaxEvaluations));
+    se.finish();
+  }
   root.finish();
   return s;
 }

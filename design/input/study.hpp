@@ -20,6 +20,14 @@ namespace truckopt {
 
 enum class StudyKind { optimize, pareto };
 
+// How `truckopt sensitivity` samples the study's design space (problems/sensitivity.hpp).
+struct SensitivityOptions {
+  std::string method = "morris";  // or sobol
+  int trajectories = 10, levels = 4;  // Morris
+  int samples = 128, bootstrap = 500;  // Sobol: N (a power of 2 keeps the sequence balanced)
+  int seed = 1;
+};
+
 struct Study {
   std::string name;
   YAML::Node base;  // the base case document
@@ -36,6 +44,7 @@ struct Study {
   std::vector<double> reference;  // in the minimised objectives (critical speed as -v_c)
   // Cars to mark beside the front (e.g. the conventional truck), from other cases.
   std::vector<std::pair<std::string, VehicleParams>> marked;
+  SensitivityOptions sensitivity;
   // What decides a fitness (study_identity.hpp): evaluations.db answers only this study.
   StudyIdentity identity;
 };

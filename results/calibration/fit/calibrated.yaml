@@ -1,5 +1,5 @@
 # The vehicle of calibration 'Coulomb truck friction breakouts from a curve entry' with its fitted values.
-name: baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2)
+name: The vehicle of calibration 'Coulomb truck friction breakouts from a curve entry' with its fitted values (baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2))
 vehicle:
   wheelset:
     mass: 76.6 slug
@@ -37,10 +37,10 @@ vehicle:
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4079.0192211938775
-    vertical_breakout: 15473.43592328026
-    warp_breakout: 6266.6313617889728
-    centreplate_breakout: 851.42753115040455
+    lateral_breakout: 4079.0192211938775 N
+    vertical_breakout: 15473.43592328026 N
+    warp_breakout: 6266.6313617889728 N*m
+    centreplate_breakout: 851.42753115040455 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

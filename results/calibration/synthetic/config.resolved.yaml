@@ -1,5 +1,5 @@
 # Every parameter of this run, in SI units; this file can be run again.
-name: baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2)
+name: baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2) (with contact.model=rigid-table)
 vehicle:
   wheelset:
     mass: 1117.892965

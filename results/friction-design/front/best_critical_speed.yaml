@@ -1,5 +1,5 @@
 # The design of the front of study 'radial truck with friction elements, critical speed against wear work on three curves' with the highest critical speed, on its first scenario.
-name: radial truck with friction elements, 2.5 degree curve entry
+name: The design of the front of study 'radial truck with friction elements, critical speed against wear work on three curves' with the highest critical speed, on its first scenario (radial truck with friction elements, 2.5 degree curve entry)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -25,23 +25,23 @@ vehicle:
     half_truck_spacing: 18.6 ft
     torsional_stiffness: 3e7 N*m/rad
   primary:
-    longitudinal_stiffness: 1461217.9906439697
+    longitudinal_stiffness: 1461217.9906439697 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 431701053.54364908
+    lateral_stiffness: 431701053.54364908 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 107079749.84655635
-    bending_stiffness: 16806.358130320172
+    shear_stiffness: 107079749.84655635 N/m
+    bending_stiffness: 16806.358130320172 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4554.6749061126775
-    vertical_breakout: 4177.3741190780675
-    warp_breakout: 7920.4347458681859
-    centreplate_breakout: 570.06219676455146
+    lateral_breakout: 4554.6749061126775 N
+    vertical_breakout: 4177.3741190780675 N
+    warp_breakout: 7920.4347458681859 N*m
+    centreplate_breakout: 570.06219676455146 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

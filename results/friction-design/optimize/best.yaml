@@ -1,5 +1,5 @@
 # The optimised design of study 'radial truck with friction elements, wear work on three curves, critical speed above 35 m/s' on its first scenario.
-name: radial truck with friction elements, 2.5 degree curve entry
+name: The optimised design of study 'radial truck with friction elements, wear work on three curves, critical speed above 35 m/s' on its first scenario (radial truck with friction elements, 2.5 degree curve entry)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -25,23 +25,23 @@ vehicle:
     half_truck_spacing: 18.6 ft
     torsional_stiffness: 3e7 N*m/rad
   primary:
-    longitudinal_stiffness: 1459390.2937206363
+    longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 13736519.248359211
+    lateral_stiffness: 13736519.248359211 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 145939029.37206364
-    bending_stiffness: 65097.586853995941
+    shear_stiffness: 145939029.37206364 N/m
+    bending_stiffness: 65097.586853995941 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 18144.761695917823
-    vertical_breakout: 4476.5679965526751
-    warp_breakout: 2008.9827441436987
-    centreplate_breakout: 430.12361125027201
+    lateral_breakout: 18144.761695917823 N
+    vertical_breakout: 4476.5679965526751 N
+    warp_breakout: 2008.9827441436987 N*m
+    centreplate_breakout: 430.12361125027201 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -1,5 +1,5 @@
 # The design of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' with the highest critical speed, on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The design of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' with the highest critical speed, on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459407.1543616098
+    longitudinal_stiffness: 1459407.1543616098 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 560096240.3365221
+    lateral_stiffness: 560096240.3365221 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460597.6803747194
-    bending_stiffness: 13562.140668653454
+    shear_stiffness: 1460597.6803747194 N/m
+    bending_stiffness: 13562.140668653454 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -1,5 +1,5 @@
 # The design of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' with the lowest wear_work, on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The design of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' with the lowest wear_work, on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459452.0972433309
+    longitudinal_stiffness: 1459452.0972433309 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 574707528.25393546
+    lateral_stiffness: 574707528.25393546 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1493771.0245246454
-    bending_stiffness: 13564.314864257482
+    shear_stiffness: 1493771.0245246454 N/m
+    bending_stiffness: 13564.314864257482 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

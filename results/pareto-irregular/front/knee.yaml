@@ -1,5 +1,5 @@
 # The knee of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' on its first scenario.
-name: radial truck 2.5 degree curve entry, viscous secondary
+name: The knee of the front of study 'radial truck on FRA class 4 track (3 seeds), critical speed against mean wear work' on its first scenario (radial truck 2.5 degree curve entry, viscous secondary)
 vehicle:
   wheelset:
     mass: 91.92 slug
@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459433.4755338584
+    longitudinal_stiffness: 1459433.4755338584 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 559716270.08351338
+    lateral_stiffness: 559716270.08351338 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460029.0666742094
-    bending_stiffness: 13562.115202913219
+    shear_stiffness: 1460029.0666742094 N/m
+    bending_stiffness: 13562.115202913219 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
