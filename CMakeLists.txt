@@ -11,6 +11,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Executables export their symbols to the modules they open (problems/pagmo_module.hpp).
 set(CMAKE_ENABLE_EXPORTS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The libraries link into the Python module (a shared object) as well as the executables.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(TRUCKOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRUCKOPT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
@@ -23,6 +25,7 @@ add_subdirectory(model)
 add_subdirectory(objectives)
 add_subdirectory(problems)
 add_subdirectory(design)
+add_subdirectory(python)  # the Python module (python/CMakeLists.txt)
 
 if(TRUCKOPT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -23,6 +23,8 @@ packages=(
   jq                     # scripts/: reading summary.json in the study scripts
   chromium               # tests/: report.html checked in headless Chromium
   clang                  # fuzz/: the libFuzzer harnesses (scripts/fuzz.sh)
+  pybind11-dev python3-dev python3-numpy  # python/: the Python module
+  python3-pytest python3-scipy            # python/tests: its suite (scipy drives an optimisation)
 )
 missing=()
 for p in "${packages[@]}"; do

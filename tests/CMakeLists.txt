@@ -89,3 +89,13 @@ add_test(NAME Hardening.HostileInputsAreRefusedInOneLine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.sh $<TARGET_FILE:truckopt>
                  ${CMAKE_SOURCE_DIR}/../shared/data/profiles)
 set_tests_properties(Hardening.HostileInputsAreRefusedInOneLine PROPERTIES LABELS slow TIMEOUT 1200)
+
+# The Python module's suite (python/tests), when the module is built: pytest under the
+# interpreter it was built for, the module from the build tree.
+if(TRUCKOPT_PYTHON_BUILT)
+  add_test(NAME Python.ModuleMatchesTheCommandLine
+           COMMAND ${TRUCKOPT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Python.ModuleMatchesTheCommandLine PROPERTIES LABELS slow
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;TRUCKOPT_EXE=$<TARGET_FILE:truckopt>")
+endif()

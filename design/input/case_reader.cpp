@@ -379,8 +379,11 @@ CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std
         throw ConfigError(doc.source + ": --set " + o + ": " + e.reason(), e.key(), e.reason());
     throw;
   }
-  // The case's name describes the case as written ("radial truck 2.5 degree curve entry");
-  // what the command line changed is said beside it, so no title claims what was not run.
+  c.name = name_with_overrides(c.name, overrides);
+  return c;
+}
+
+std::string name_with_overrides(const std::string& name, const std::vector<std::string>& overrides) {
   // A flow value (a route, irregularities) is named by its key alone.
   std::string changed;
   for (const std::string& o : overrides) {
@@ -389,8 +392,7 @@ CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std
     const bool flow = !value.empty() && (value[0] == '[' || value[0] == '{');
     changed += (changed.empty() ? "" : ", ") + (flow ? o.substr(0, eq) + " changed" : o);
   }
-  if (!changed.empty()) c.name += " (with " + changed + ")";
-  return c;
+  return changed.empty() ? name : name + " (with " + changed + ")";
 }
 
 }  // namespace truckopt

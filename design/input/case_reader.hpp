@@ -28,5 +28,9 @@ CurveEntryCase read_case_in(const YAML::Node& root, const std::string& source, c
 // A case from the command line: FILE, a catalog name or empty (the embedded baseline), with
 // --set overrides, whose paths are relative to the working directory.
 CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides);
+// A case's name with what overrides changed said beside it ("radial truck ... (with
+// track.degree_of_curve=3 deg)"): the name describes the case as written, so no title
+// claims what was not run.
+std::string name_with_overrides(const std::string& name, const std::vector<std::string>& overrides);
 
 }  // namespace truckopt
