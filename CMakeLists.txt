@@ -17,6 +17,9 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(TRUCKOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRUCKOPT_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 option(TRUCKOPT_BUILD_FUZZ "Build the libFuzzer harnesses (clang; the fuzz preset)" OFF)
+# The Python module loads into an interpreter without the sanitizers' runtime: the
+# sanitize and fuzz presets leave it out.
+option(TRUCKOPT_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
@@ -25,7 +28,9 @@ add_subdirectory(model)
 add_subdirectory(objectives)
 add_subdirectory(problems)
 add_subdirectory(design)
-add_subdirectory(python)  # the Python module (python/CMakeLists.txt)
+if(TRUCKOPT_BUILD_PYTHON)
+  add_subdirectory(python)  # the Python module (python/CMakeLists.txt)
+endif()
 
 if(TRUCKOPT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -120,10 +120,8 @@ struct PyProblem {
 
 std::shared_ptr<PyProblem> open_problem(const std::string& path, const std::vector<std::string>& overrides,
                                         int threads) {
-  const YAML::Node root = load_yaml_file(path);
-  const StudyKind kind = root.IsMap() && root["objectives"] ? StudyKind::pareto : StudyKind::optimize;
   auto p = std::make_shared<PyProblem>();
-  p->study = read_study(path, overrides, kind);
+  p->study = read_study(path, overrides, study_kind(path));
   if (threads > 0) p->study.setup->threads = threads;  // designs of a batch at once
   py::gil_scoped_release free;
   p->problem = make_curving_problem(p->study.setup, p->study.constrained);

@@ -22,12 +22,6 @@ namespace {
 
 using nlohmann::json;
 
-// The study's kind from its keys: a trade-off names its objectives.
-StudyKind kind_of(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  return root.IsMap() && root["objectives"] ? StudyKind::pareto : StudyKind::optimize;
-}
-
 // The design values in SI, in the design space's order: the file's, else the base's.
 std::vector<double> read_params(const std::string& path, const DesignSpace& space) {
   json j;
@@ -109,7 +103,7 @@ int run_evaluate(const EvaluateArgs& a) {
   Study s;
   std::vector<double> values;
   try {
-    s = read_study(a.study, a.overrides, kind_of(a.study));
+    s = read_study(a.study, a.overrides, study_kind(a.study));
     values = read_params(a.params, s.setup->space);
   } catch (const std::exception& e) {
     return report_command_failure(e);

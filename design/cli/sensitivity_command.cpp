@@ -21,12 +21,6 @@
 namespace truckopt {
 namespace {
 
-// The study's kind from its keys: a trade-off names its objectives.
-StudyKind kind_of(const std::string& path) {
-  const YAML::Node root = load_yaml_file(path);
-  return root.IsMap() && root["objectives"] ? StudyKind::pareto : StudyKind::optimize;
-}
-
 struct Metric {
   std::string name, unit;
   std::function<double(const Outcome&)> value;  // NaN when the design failed there
@@ -57,10 +51,10 @@ std::string number(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x
 }  // namespace
 
 int run_sensitivity(const StudyArgs& a) {
-  if (MpiSession::rank() != 0) return serve_study(a.study, a.overrides, kind_of(a.study));
+  if (MpiSession::rank() != 0) return serve_study(a.study, a.overrides, study_kind(a.study));
   Study s;
   try {
-    s = read_study(a.study, a.overrides, kind_of(a.study));
+    s = read_study(a.study, a.overrides, study_kind(a.study));
   } catch (const std::exception& e) {
     return report_command_failure(e);
   }

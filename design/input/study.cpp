@@ -203,6 +203,11 @@ Scenario make_scenario(const std::string& name, const CurveEntryCase& c) {
   return x;
 }
 
+StudyKind study_kind(const std::string& path) {
+  const YAML::Node root = load_yaml_file(path);
+  return root.IsMap() && root["objectives"] ? StudyKind::pareto : StudyKind::optimize;
+}
+
 Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind) {
   YAML::Node root_node = load_yaml_file(path);
   for (const std::string& o : overrides) apply_override(root_node, o, path);

@@ -70,6 +70,10 @@ std::string case_yaml(const YAML::Node& base, const std::string& base_source, co
                       const std::string& overrides_dir, const DesignSpace& space, const std::vector<double>& values,
                       const std::string& comment, const std::string& out_dir);
 
+// The kind of the study file at `path`: pareto when it names its objectives (a trade-off),
+// else optimize; for the commands that take either (evaluate, sensitivity, the Python module).
+StudyKind study_kind(const std::string& path);
+
 // Throws ConfigError naming file, line and key.
 Study read_study(const std::string& path, const std::vector<std::string>& overrides, StudyKind kind);
 
