@@ -112,6 +112,23 @@ py::dict py_stability(const PyCase& pc) {
   return d;
 }
 
+// The case's contact table (built from its profiles, or read from its table file) as
+// arrays by column name.
+py::dict py_contact(const PyCase& pc) {
+  const CurveEntryCase c = pc.read();
+  const ContactTableData& t = c.contact_table;
+  py::dict d;
+  const auto column = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
+  d["y_m"] = column(t.y);
+  d["r_left_m"] = column(t.r_left);
+  d["r_right_m"] = column(t.r_right);
+  d["delta_left_rad"] = column(t.delta_left);
+  d["delta_right_rad"] = column(t.delta_right);
+  d["roll_rad"] = column(t.roll);
+  d["source"] = t.source;
+  return d;
+}
+
 // A study's curving problem over the unit box, as the study's solver sees it.
 struct PyProblem {
   Study study;
@@ -149,6 +166,7 @@ PYBIND11_MODULE(_truckopt, m) {
   m.def("_case_from_text", &case_from_text);
   m.def("_simulate", &py_simulate);
   m.def("_stability", &py_stability);
+  m.def("_contact", &py_contact);
   py::class_<PyProblem, std::shared_ptr<PyProblem>>(m, "_Problem")
       .def("fitness",
            [](const PyProblem& p, const std::vector<double>& x) {

@@ -62,6 +62,17 @@ def test_stability_gives_the_critical_speed_and_its_mode():
     assert "carbody" in v["mode"]
 
 
+def test_contact_gives_the_table_from_the_measured_profiles():
+    if not os.path.exists(os.path.join(ROOT, "..", "shared", "data", "profiles")):
+        pytest.skip("no ../shared/data/profiles")
+    t = truckopt.contact(truckopt.Case("worn"))
+    assert len(t["y_m"]) == len(t["r_left_m"]) > 100
+    assert np.all(np.diff(t["y_m"]) > 0)
+    # The wheelset moved toward the left rail rolls on a larger radius there.
+    assert t["r_left_m"][-1] > t["r_left_m"][0]
+    assert "worn_high_mileage" in t["source"]
+
+
 def test_a_scipy_optimisation_reaches_the_clis_bobyqa_objective_within_one_percent():
     scipy_optimize = pytest.importorskip("scipy.optimize")
     with open(os.path.join(ROOT, "results", "radial-truck", "optimize", "summary.json")) as f:

@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _truckopt
 
-__all__ = ["Case", "InputError", "Problem", "simulate", "stability"]
+__all__ = ["Case", "InputError", "Problem", "contact", "simulate", "stability"]
 
 
 class InputError(ValueError):
@@ -76,6 +76,14 @@ def stability(case):
     """The case's critical speed as its `stability` section asks (linear by default):
     {speed_m_s, status, frequency_Hz, mode}."""
     return _translated(_truckopt._stability, case._case)
+
+
+def contact(case):
+    """The case's contact table as numpy arrays by column (y_m, r_left_m, r_right_m,
+    delta_left_rad, delta_right_rad, roll_rad) and its source: built from the case's
+    profiles (contact.type profiles, e.g. Case("worn").set("contact.wheel", "my.prw")),
+    or its analytic wheel, or read from its table file."""
+    return _translated(_truckopt._contact, case._case)
 
 
 class Problem:
