@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "channels.hpp"
+#include "analysis/stability.hpp"
 #include "critical_speed.hpp"
 #include "curving.hpp"
 #include "curving_problem.hpp"
@@ -112,6 +113,37 @@ py::dict py_stability(const PyCase& pc) {
   return d;
 }
 
+// The linear modes at each of `speeds` (m/s) on tangent track, least stable first, as
+// `truckopt stability` writes them to eigen.csv: the root loci.
+py::list py_modes(const PyCase& pc, const std::vector<double>& speeds) {
+  CurveEntryCase c = pc.read();
+  LinearCriticalSpeed l;
+  {
+    py::gil_scoped_release free;
+    const ContactTable table(c.contact_table, c.contact.flange_contact_angle);
+    c.vehicle = with_table_creep(c.vehicle, table, c.elastic_contact.get());
+    l = linear_critical_speed(c.vehicle, table, c.stability.linearisation, speeds, 1e-3, /*scan_modes=*/true);
+  }
+  py::list out;
+  for (const auto& sample : l.scan) {
+    py::list modes;
+    for (const Mode& m : sample.modes) {
+      py::dict d;
+      d["real_per_s"] = m.eigenvalue.real();
+      d["imag_per_s"] = m.eigenvalue.imag();
+      d["frequency_Hz"] = m.frequency;
+      d["damping_ratio"] = m.damping_ratio;
+      d["description"] = m.description;
+      modes.append(d);
+    }
+    py::dict s;
+    s["speed_m_s"] = sample.speed;
+    s["modes"] = modes;
+    out.append(s);
+  }
+  return out;
+}
+
 // The case's contact table (built from its profiles, or read from its table file) as
 // arrays by column name.
 py::dict py_contact(const PyCase& pc) {
@@ -167,6 +199,7 @@ PYBIND11_MODULE(_truckopt, m) {
   m.def("_simulate", &py_simulate);
   m.def("_stability", &py_stability);
   m.def("_contact", &py_contact);
+  m.def("_modes", &py_modes);
   py::class_<PyProblem, std::shared_ptr<PyProblem>>(m, "_Problem")
       .def("fitness",
            [](const PyProblem& p, const std::vector<double>& x) {

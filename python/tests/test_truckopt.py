@@ -62,6 +62,15 @@ def test_stability_gives_the_critical_speed_and_its_mode():
     assert "carbody" in v["mode"]
 
 
+def test_the_modes_cross_at_the_critical_speed():
+    case = truckopt.Case("baseline")
+    v = truckopt.stability(case)["speed_m_s"]
+    below, above = truckopt.modes(case, [0.8 * v, 1.2 * v])
+    # Least stable first: damped below the critical speed, growing above it.
+    assert below["modes"][0]["real_per_s"] < 0 < above["modes"][0]["real_per_s"]
+    assert len(below["modes"]) > 10 and below["modes"][0]["description"]
+
+
 def test_contact_gives_the_table_from_the_measured_profiles():
     if not os.path.exists(os.path.join(ROOT, "..", "shared", "data", "profiles")):
         pytest.skip("no ../shared/data/profiles")

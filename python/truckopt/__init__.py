@@ -16,7 +16,7 @@ import numpy as np
 
 from . import _truckopt
 
-__all__ = ["Case", "InputError", "Problem", "contact", "simulate", "stability"]
+__all__ = ["Case", "InputError", "Problem", "contact", "modes", "simulate", "stability"]
 
 
 class InputError(ValueError):
@@ -76,6 +76,13 @@ def stability(case):
     """The case's critical speed as its `stability` section asks (linear by default):
     {speed_m_s, status, frequency_Hz, mode}."""
     return _translated(_truckopt._stability, case._case)
+
+
+def modes(case, speeds):
+    """The linear modes on tangent track at each speed (m/s), least stable first:
+    [{speed_m_s, modes: [{real_per_s, imag_per_s, frequency_Hz, damping_ratio,
+    description}]}], the root loci `truckopt stability` writes to eigen.csv."""
+    return _translated(_truckopt._modes, case._case, [float(v) for v in speeds])
 
 
 def contact(case):
