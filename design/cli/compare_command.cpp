@@ -10,6 +10,7 @@
 
 #include "cli/failure.hpp"
 #include "input/config_error.hpp"
+#include "output/csv_text.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
 
@@ -76,10 +77,6 @@ std::vector<Row> rows_of(const std::vector<Run>& runs) {
     add(who + "wear work (J)", per("wear_work_J", 1, "{:.1f}"));
   }
   return rows;
-}
-
-std::string csv_field(const std::string& s) {
-  return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\"";
 }
 
 // The lead wheelset of each run against distance, each run's timeseries.csv read in place.

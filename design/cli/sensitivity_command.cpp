@@ -13,6 +13,7 @@
 #include "cli/progress.hpp"
 #include "input/study.hpp"
 #include "mpi_evaluation.hpp"
+#include "output/csv_text.hpp"
 #include "output/evaluation_db.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
@@ -43,8 +44,6 @@ std::vector<Metric> metrics_of(const Study& s, const Outcome& first) {
                  }});
   return m;
 }
-
-std::string quoted(const std::string& s) { return s.find_first_of(",\"") == std::string::npos ? s : "\"" + s + "\""; }
 
 std::string number(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : std::string(); }
 
@@ -103,7 +102,7 @@ int run_sensitivity(const StudyArgs& a) {
       if (o.method == "morris") {
         const MorrisIndices r = morris_indices(morris, f);
         for (int i = 0; i < k; ++i) {
-          csv += fmt::format("{},{},{},{},{},{}\n", quoted(metrics[m].name), metrics[m].unit, vars[i].name,
+          csv += fmt::format("{},{},{},{},{},{}\n", csv_field(metrics[m].name), metrics[m].unit, vars[i].name,
                              number(r.mu[i]), number(r.mu_star[i]), number(r.sigma[i]));
           per.push_back({{"variable", vars[i].name}, {"mu", r.mu[i]}, {"mu_star", r.mu_star[i]}, {"sigma", r.sigma[i]}});
           block += fmt::format("{},{},{}\n", number(r.mu_star[i]), number(r.sigma[i]), vars[i].name);
@@ -118,7 +117,7 @@ int run_sensitivity(const StudyArgs& a) {
       } else {
         const SobolIndices r = sobol_indices(sobol, f, o.bootstrap, static_cast<std::uint64_t>(o.seed));
         for (int i = 0; i < k; ++i) {
-          csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", quoted(metrics[m].name), metrics[m].unit, vars[i].name,
+          csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(metrics[m].name), metrics[m].unit, vars[i].name,
                              number(r.first[i]), number(r.first_low[i]), number(r.first_high[i]), number(r.total[i]),
                              number(r.total_low[i]), number(r.total_high[i]));
           per.push_back({{"variable", vars[i].name}, {"first", r.first[i]}, {"first_95", {r.first_low[i], r.first_high[i]}},

@@ -1,5 +1,6 @@
 #include "cli/sweep_command.hpp"
 #include "cli/sweep_plots.hpp"
+#include "output/csv_text.hpp"
 #include "cli/progress.hpp"
 #include "input/format_keys.hpp"
 #include "cli/failure.hpp"
@@ -115,12 +116,6 @@ struct PointResult {
   double sim_time = 0.0, wall_time = 0.0;
 };
 
-std::string csv_escape(const std::string& s) {
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 }  // namespace
 
@@ -270,7 +265,7 @@ std::vector<CurveEntryCase> point_cases(const Sweep& s) {
 
 std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) {
   std::string out = "point";
-  for (const std::string& k : s.keys) out += "," + csv_escape(k) + "," + csv_escape(k + " (number)");
+  for (const std::string& k : s.keys) out += "," + csv_field(k) + "," + csv_field(k + " (number)");
   out += ",status";
   for (const std::string& m : curving_metric_columns()) out += "," + m;
   out += "\n";
@@ -278,7 +273,7 @@ std::string points_csv(const Sweep& s, const std::vector<PointResult>& results) 
     out += std::to_string(i + 1);
     for (const auto& [key, value] : s.points[i].settings) {
       const auto x = leading_number(value);
-      out += "," + csv_escape(value) + "," + (x ? fmt::format("{:.10g}", *x) : std::string());
+      out += "," + csv_field(value) + "," + (x ? fmt::format("{:.10g}", *x) : std::string());
     }
     const PointResult& r = results[i];
     out += "," + std::string(r.status == RunStatus::ok ? "ok" : to_string(r.status));
@@ -299,7 +294,7 @@ std::string history_csv(const Sweep& s, const std::vector<PointResult>& results,
       dt = std::min(dt, r.kept[1].time - r.kept[0].time);
     }
   std::string out = "time_s";
-  for (const SweepPoint& p : s.points) out += "," + csv_escape(p.label());
+  for (const SweepPoint& p : s.points) out += "," + csv_field(p.label());
   out += "\n";
   if (!(dt < 1e300)) return out;
   const long n = std::lround(end / dt);

@@ -10,6 +10,14 @@
 
 namespace truckopt {
 
+// A text as one CSV field: quoted, its quotes doubled, when it holds a comma or a quote.
+inline std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 class CsvText {
  public:
   // `expected_size`: about the whole text's, so that it is allocated once and not
