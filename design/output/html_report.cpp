@@ -27,19 +27,6 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string base64(const std::string& bytes) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -109,7 +96,7 @@ std::string object_table(const json& rows) {
       if (std::find(columns.begin(), columns.end(), k) == columns.end()) columns.push_back(k);
   }
   std::string h = "<div class=scroll><table><tr>";
-  for (const std::string& c : columns) h += "<th>" + escape(c) + "</th>";
+  for (const std::string& c : columns) h += "<th>" + html_escape(c) + "</th>";
   h += "</tr>\n";
   for (const auto& row : flat) {
     h += "<tr>";
@@ -117,7 +104,7 @@ std::string object_table(const json& rows) {
       std::string cell;
       for (const auto& [k, v] : row)
         if (k == c) cell = v;
-      h += "<td>" + escape(cell) + "</td>";
+      h += "<td>" + html_escape(cell) + "</td>";
     }
     h += "</tr>\n";
   }
@@ -133,7 +120,7 @@ std::string csv_table(const std::string& csv, std::size_t max_rows) {
     // Fields may be quoted (labels with commas).
     std::string field;
     bool quoted = false;
-    auto cell = [&](bool head) { h += (head ? "<th>" : "<td>") + escape(field) + (head ? "</th>" : "</td>"); field.clear(); };
+    auto cell = [&](bool head) { h += (head ? "<th>" : "<td>") + html_escape(field) + (head ? "</th>" : "</td>"); field.clear(); };
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
       if (c == '"') quoted = !quoted;
@@ -159,6 +146,20 @@ pre{background:#f7f7f7;padding:1em;overflow-x:auto;font-size:.8em}.note{color:#6
 
 }  // namespace
 
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 bool write_html_report(const std::string& run_dir) {
   try {
     const fs::path dir(run_dir);
@@ -175,11 +176,11 @@ bool write_html_report(const std::string& run_dir) {
     for (const char* k : {"case", "study", "name"})
       if (summary.contains(k) && summary[k].is_string()) title = summary[k].get<std::string>();
 
-    std::string h = "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>" + escape(title) +
-                    "</title><style>" + kStyle + "</style></head><body>\n<h1>" + escape(title) + "</h1>\n";
+    std::string h = "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>" + html_escape(title) +
+                    "</title><style>" + kStyle + "</style></head><body>\n<h1>" + html_escape(title) + "</h1>\n";
     if (summary.contains("status") && summary["status"].is_string()) {
       const std::string st = summary["status"].get<std::string>();
-      h += fmt::format("<p>Status: <b class={}>{}</b></p>\n", st == "ok" ? "status-ok" : "status-bad", escape(st));
+      h += fmt::format("<p>Status: <b class={}>{}</b></p>\n", st == "ok" ? "status-ok" : "status-bad", html_escape(st));
     }
     // What a designer judges first (key_numbers.hpp), then every number of the summary:
     // its scalars, then its arrays of objects as tables.
@@ -190,10 +191,10 @@ bool write_html_report(const std::string& run_dir) {
     h += std::string("<h2>All numbers</h2>\n<details") + (key.empty() ? " open" : "") +
          "><summary>summary.json, every scalar (SI)</summary>\n<table>";
     for (const auto& [k, v] : flat)
-      if (k != "status") h += "<tr><th>" + escape(k) + "</th><td>" + escape(v) + "</td></tr>\n";
+      if (k != "status") h += "<tr><th>" + html_escape(k) + "</th><td>" + html_escape(v) + "</td></tr>\n";
     h += "</table>\n";
     for (const auto& [k, v] : summary.items())
-      if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h3>" + escape(k) + "</h3>\n" + object_table(v);
+      if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h3>" + html_escape(k) + "</h3>\n" + object_table(v);
     h += "</details>\n";
 
     std::vector<fs::path> files;
@@ -218,8 +219,8 @@ bool write_html_report(const std::string& run_dir) {
       const std::string ext = f.extension().string();
       if (ext != ".png" && ext != ".svg") continue;
       const std::string mime = ext == ".png" ? "image/png" : "image/svg+xml";
-      h += "<figure><img alt=\"" + escape(f.filename().string()) + "\" src=\"data:" + mime + ";base64," +
-           base64(read_file(f)) + "\"><figcaption>" + escape(f.filename().string()) + "</figcaption></figure>\n";
+      h += "<figure><img alt=\"" + html_escape(f.filename().string()) + "\" src=\"data:" + mime + ";base64," +
+           base64(read_file(f)) + "\"><figcaption>" + html_escape(f.filename().string()) + "</figcaption></figure>\n";
       ++figures;
     }
     if (figures == 0) h += "<p class=note>No figures in this folder (run without --no-figures, with gnuplot).</p>\n";
@@ -229,12 +230,12 @@ bool write_html_report(const std::string& run_dir) {
     for (const fs::path& f : files)
       if (f.extension() == ".yaml" && shown++ < 12)
         h += "<details" + std::string(shown == 1 ? " open" : "") + "><summary>" +
-             escape(f.filename().string()) + "</summary><pre>" + escape(read_file(f)) + "</pre></details>\n";
+             html_escape(f.filename().string()) + "</summary><pre>" + html_escape(read_file(f)) + "</pre></details>\n";
 
     h += "<h2>Files</h2>\n<ul>\n";
     for (const fs::path& f : files)
       if (f.filename() != "report.html")
-        h += "<li><a href=\"" + escape(f.filename().string()) + "\">" + escape(f.filename().string()) + "</a> (" +
+        h += "<li><a href=\"" + html_escape(f.filename().string()) + "\">" + html_escape(f.filename().string()) + "</a> (" +
              fmt::format("{:.1f} kB", fs::file_size(f) / 1024.0) + ")</li>\n";
     h += "</ul>\n</body></html>\n";
 

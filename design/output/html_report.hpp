@@ -13,6 +13,8 @@ namespace truckopt {
 // folder has no summary.json (fit.json, synth.json) or cannot be written: a report is a
 // convenience, the data files are the result.
 bool write_html_report(const std::string& run_dir);
+// Text made safe inside HTML (& < > ").
+std::string html_escape(const std::string& s);
 
 int run_report(const std::string& run_dir);
 

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "output/html_report.hpp"
 #include "quantity.hpp"
 #include "track.hpp"  // kCantBase
 
@@ -12,11 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
 
 double num(const json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN; }
 
@@ -25,7 +21,7 @@ std::string verdict(bool pass) {
 }
 
 std::string row(const std::string& what, const std::string& value) {
-  return "<tr><th>" + escape(what) + "</th><td>" + value + "</td></tr>\n";
+  return "<tr><th>" + html_escape(what) + "</th><td>" + value + "</td></tr>\n";
 }
 
 std::string speed(double v) { return fmt::format("{:.2f} m/s ({:.1f} mph)", v, v / kMph); }
@@ -67,9 +63,9 @@ std::string curve_entry(const json& s) {
 
 std::string critical_speed(const json& c) {
   return speed(num(c, "speed_m_s")) + (c.contains("mode") && c["mode"].is_string() && !c["mode"].get<std::string>().empty()
-                                           ? ", " + escape(c["mode"].get<std::string>())
+                                           ? ", " + html_escape(c["mode"].get<std::string>())
                                            : "") +
-         fmt::format(" ({:.2f} Hz; {})", num(c, "frequency_Hz"), escape(c.value("status", "")));
+         fmt::format(" ({:.2f} Hz; {})", num(c, "frequency_Hz"), html_escape(c.value("status", "")));
 }
 
 // An optimisation's (optimize): the objective's change, the best design and its margins.
@@ -77,7 +73,7 @@ std::string optimisation(const json& s) {
   const double b = num(s, "baseline_objective"), f = num(s, "best_objective");
   std::string h = "<h2>What the optimisation found</h2>\n<table class=key>\n";
   h += row("objective", fmt::format("{:.6g} → {:.6g} ({:+.1f} %)", b, f, 100 * (f / b - 1)));
-  if (s.contains("solver")) h += row("solver", escape(s["solver"].value("algorithm", "")) + ": " + escape(s["solver"].value("status", "")));
+  if (s.contains("solver")) h += row("solver", html_escape(s["solver"].value("algorithm", "")) + ": " + html_escape(s["solver"].value("status", "")));
   if (s.contains("best_critical_speed")) h += row("best design's critical speed", critical_speed(s["best_critical_speed"]));
   if (s.contains("best_margins"))
     for (const auto& [name, m] : s["best_margins"].items())
@@ -94,8 +90,8 @@ std::string optimisation(const json& s) {
     h += "<table>\n<tr><th>scenario</th><th>status</th><th>peak lateral normal force (kN)</th><th>wear work "
          "(J)</th></tr>\n";
     for (const json& r : s["best_scenarios"])
-      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td><td>{:.0f}</td></tr>\n", escape(r.value("scenario", "")),
-                       escape(r.value("status", "")), num(r, "peak_flange_force_N") / 1000, num(r, "total_wear_work_J"));
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td><td>{:.0f}</td></tr>\n", html_escape(r.value("scenario", "")),
+                       html_escape(r.value("status", "")), num(r, "peak_flange_force_N") / 1000, num(r, "total_wear_work_J"));
     h += "</table>\n";
   }
   return h;
@@ -121,10 +117,10 @@ std::string stability(const json& s) {
   std::string h = "<h2>Stability</h2>\n<table class=key>\n";
   h += row("linear critical speed",
            s["linear_critical_speed_mps"].is_number() ? speed(num(s, "linear_critical_speed_mps")) : std::string("—"));
-  h += row("status", escape(s.value("linear_status", "")));
+  h += row("status", html_escape(s.value("linear_status", "")));
   if (s.contains("critical_mode") && s["critical_mode"].is_object()) {
     const json& m = s["critical_mode"];
-    h += row("critical mode", escape(m.value("description", "")) + fmt::format(", {:.2f} Hz", num(m, "frequency_Hz")));
+    h += row("critical mode", html_escape(m.value("description", "")) + fmt::format(", {:.2f} Hz", num(m, "frequency_Hz")));
   }
   if (s.contains("nonlinear_critical_speed_mps") && s["nonlinear_critical_speed_mps"].is_number())
     h += row("nonlinear critical speed", speed(num(s, "nonlinear_critical_speed_mps")));
