@@ -57,6 +57,11 @@ SUNLinearSolver make_eigen_lu(SUNContext context, int n) {
 }  // namespace
 
 struct Bdf::Sundials {
+  // The last difference-quotient Jacobian, kept here rather than in CVODE's saved copy:
+  // the Newton matrix I - gamma J is formed from it in one vectorised pass (CVODE's own
+  // copy and scale-add of its dense matrices took 5 % of a curve entry).
+  Eigen::MatrixXd jacobian_saved;
+  bool jacobian_valid = false;
   SUNContext context = nullptr;
   N_Vector y = nullptr, scratch = nullptr, atol = nullptr;
   SUNMatrix jacobian = nullptr;
@@ -91,9 +96,7 @@ struct BdfCallbacks {
   }
   // Difference-quotient Jacobian, one column per state (CVODE's own would do the same;
   // this one counts its right-hand sides and chooses the increments).
-  static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user,
-                      N_Vector tmp, N_Vector, N_Vector) {
-    Bdf& b = *static_cast<Bdf*>(user);
+  static bool jacobian(Bdf& b, realtype t, N_Vector y, N_Vector fy, N_Vector tmp, Eigen::MatrixXd& J) {
     const int n = b.n_;
     double* x = N_VGetArrayPointer(y);
     const double* f0 = N_VGetArrayPointer(fy);
@@ -108,10 +111,30 @@ struct BdfCallbacks {
       ++b.jacobian_rhs_;
       const bool ok = b.rhs_(t, x, f1, b.user_);
       x[j] = xj;
-      if (!ok) return 1;
-      double* col = SM_COLUMN_D(J, j);
+      if (!ok) return false;
+      double* col = J.col(j).data();
       for (int i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) / inc;
     }
+    return true;
+  }
+  // The Newton matrix A = I - gamma J, with a new J when CVODE judges the last one stale
+  // (jok false): element for element the arithmetic of CVODE's own linear system.
+  static int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok,
+                           booleantype* jcur, realtype gamma, void* user, N_Vector tmp, N_Vector, N_Vector) {
+    Bdf& b = *static_cast<Bdf*>(user);
+    Bdf::Sundials& s = *b.s_;
+    *jcur = SUNFALSE;
+    if (!jok || !s.jacobian_valid) {
+      s.jacobian_valid = false;
+      if (!jacobian(b, t, y, fy, tmp, s.jacobian_saved)) return 1;  // recoverable
+      s.jacobian_valid = true;
+      ++b.jacobians_;
+      *jcur = SUNTRUE;
+    }
+    const int n = b.n_;
+    Eigen::Map<Eigen::MatrixXd> a(SM_DATA_D(A), n, n);
+    a = -gamma * s.jacobian_saved;
+    a.diagonal().array() += 1.0;
     return 0;
   }
   // CVODE reports failures through its return codes, which step() turns into
@@ -130,6 +153,7 @@ Bdf::Bdf(int n, BdfOptions options)
   std::copy(opt_.absolute_tolerance.begin(), opt_.absolute_tolerance.end(),
             N_VGetArrayPointer(s_->atol));
   s_->jacobian = SUNDenseMatrix(n, n, s_->context);
+  s_->jacobian_saved.resize(n, n);
   s_->solver = make_eigen_lu(s_->context, n);
   s_->cvode = CVodeCreate(CV_BDF, s_->context);
   if (!s_->y || !s_->scratch || !s_->atol || !s_->jacobian || !s_->solver || !s_->cvode)
@@ -149,7 +173,7 @@ bool Bdf::start(double t, const double* x) {
     CVodeSetUserData(m, this);
     CVodeSVtolerances(m, opt_.relative_tolerance, s_->atol);
     CVodeSetLinearSolver(m, s_->solver, s_->jacobian);
-    CVodeSetJacFn(m, BdfCallbacks::jacobian);
+    CVodeSetLinSysFn(m, BdfCallbacks::linear_system);
     CVodeSetMaxStep(m, opt_.max_step);
     CVodeSetMaxOrd(m, opt_.max_order);
     CVodeSetMaxNumSteps(m, -1);  // step() asks for one step at a time
@@ -167,10 +191,12 @@ bool Bdf::start(double t, const double* x) {
   } else {
     done_ = done_ + current();  // CVodeReInit zeroes CVODE's counters
     jacobian_rhs_ = 0;
+    jacobians_ = 0;
     if (CVodeReInit(m, t, s_->y) != CV_SUCCESS) return false;
   }
   CVodeSetInitStep(m, opt_.initial_step);  // 0: CVODE estimates it
   s_->t_stop = std::numeric_limits<double>::quiet_NaN();
+  s_->jacobian_valid = false;  // a restart forms a fresh Jacobian
   t_ = t_old_ = t;
   roots_found_.assign(static_cast<std::size_t>(root_count_), 0);
   return true;
@@ -222,7 +248,7 @@ Bdf::Counters Bdf::current() const {
   CVodeGetNumSteps(s_->cvode, &c.steps);
   CVodeGetNumErrTestFails(s_->cvode, &netf);
   CVodeGetNumNonlinSolvConvFails(s_->cvode, &ncf);
-  CVodeGetNumJacEvals(s_->cvode, &c.jacobians);
+  c.jacobians = jacobians_;
   if (root_count_ > 0) CVodeGetNumGEvals(s_->cvode, &c.event_evaluations);
   c.rhs = nfe + nfe_ls + jacobian_rhs_;
   c.rejected = netf + ncf;

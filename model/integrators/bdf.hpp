@@ -87,6 +87,7 @@ class Bdf {
   std::string message_;
   Counters done_;  // over the restarts before the current one
   long jacobian_rhs_ = 0;  // rhs calls of our Jacobians since the last restart
+  long jacobians_ = 0;     // our Jacobians since the last restart
   double smallest_ = 0.0, largest_ = 0.0;
 
   friend struct BdfCallbacks;
