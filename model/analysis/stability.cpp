@@ -4,10 +4,13 @@
 #include "contact/kalker_coefficients.hpp"
 #include "illinois.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace truckopt {
@@ -187,6 +190,37 @@ std::vector<Dof> dof_table(const VehicleParams& p) {
   return t;
 }
 
+// Eigenvalue l with its right eigenvector v (over m.states) as a Mode: frequency,
+// damping and the bodies that hold most of its kinetic energy.
+Mode describe_mode(std::complex<double> l, const Eigen::Ref<const Eigen::VectorXcd>& v,
+                   const std::vector<Dof>& dofs, const std::vector<int>& states) {
+  Mode mode;
+  mode.eigenvalue = l;
+  mode.frequency = l.imag() / (2 * M_PI);
+  mode.damping_ratio = -l.real() / std::abs(l);
+  // Energy shares of the displacement components.
+  std::vector<std::pair<double, std::string>> share;
+  double total = 0.0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const Dof& d = dofs[states[i]];
+    if (d.inertia <= 0.0) continue;
+    const double e = d.inertia * std::norm(v(static_cast<int>(i)));
+    share.push_back({e, d.name});
+    total += e;
+  }
+  std::sort(share.begin(), share.end(), [](auto& a, auto& b) { return a.first > b.first; });
+  for (std::size_t i = 0; i < std::min<std::size_t>(3, share.size()); ++i) {
+    if (total <= 0.0 || share[i].first < 0.05 * total) break;
+    if (i) mode.description += ", ";
+    mode.description += share[i].second + " " + std::to_string(int(std::round(100 * share[i].first / total))) + " %";
+  }
+  if (mode.description.empty()) mode.description = "rails";
+  return mode;
+}
+
+// The eigenvalues modes() keeps: one of each pair, the rigid modes left out.
+bool kept(std::complex<double> l) { return l.imag() >= 0.0 && std::abs(l) >= 1e-9; }
+
 }  // namespace
 
 std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
@@ -194,36 +228,32 @@ std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
   const Eigen::MatrixXcd vectors = es.eigenvectors();  // assembled on each call: once
   const std::vector<Dof> dofs = dof_table(car.params());
   std::vector<Mode> out;
-  for (int k = 0; k < es.eigenvalues().size(); ++k) {
-    const std::complex<double> l = es.eigenvalues()[k];
-    if (l.imag() < 0.0) continue;  // one of each pair
-    if (std::abs(l) < 1e-9) continue;
-    Mode mode;
-    mode.eigenvalue = l;
-    mode.frequency = l.imag() / (2 * M_PI);
-    mode.damping_ratio = -l.real() / std::abs(l);
-    // Energy shares of the displacement components.
-    std::vector<std::pair<double, std::string>> share;
-    double total = 0.0;
-    for (std::size_t i = 0; i < m.states.size(); ++i) {
-      const Dof& d = dofs[m.states[i]];
-      if (d.inertia <= 0.0) continue;
-      const double e = d.inertia * std::norm(vectors(static_cast<int>(i), k));
-      share.push_back({e, d.name});
-      total += e;
-    }
-    std::sort(share.begin(), share.end(), [](auto& a, auto& b) { return a.first > b.first; });
-    for (std::size_t i = 0; i < std::min<std::size_t>(3, share.size()); ++i) {
-      if (total <= 0.0 || share[i].first < 0.05 * total) break;
-      if (i) mode.description += ", ";
-      mode.description += share[i].second + " " + std::to_string(int(std::round(100 * share[i].first / total))) + " %";
-    }
-    if (mode.description.empty()) mode.description = "rails";
-    out.push_back(mode);
-  }
+  for (int k = 0; k < es.eigenvalues().size(); ++k)
+    if (kept(es.eigenvalues()[k])) out.push_back(describe_mode(es.eigenvalues()[k], vectors.col(k), dofs, m.states));
   std::sort(out.begin(), out.end(),
             [](const Mode& a, const Mode& b) { return a.eigenvalue.real() > b.eigenvalue.real(); });
   return out;
+}
+
+Mode least_stable_mode(const VehicleParams& params, const StateMatrix& m) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(m.A, /*computeEigenvectors=*/false);
+  int top = -1;
+  for (int k = 0; k < es.eigenvalues().size(); ++k)
+    if (kept(es.eigenvalues()[k]) && (top < 0 || es.eigenvalues()[k].real() > es.eigenvalues()[top].real())) top = k;
+  if (top < 0) throw std::runtime_error("least stable mode: the state matrix has no modes");
+  const std::complex<double> l = es.eigenvalues()[top];
+  // Inverse iteration at the eigenvalue, nudged off it by a relative 1e-10 so that the
+  // factors stay finite: each pass shrinks every other component by 1e-10 or more.
+  const int n = static_cast<int>(m.A.rows());
+  const std::complex<double> shift = l * (1.0 + 1e-10) + std::complex<double>(1e-12, 0.0);
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(m.A.cast<std::complex<double>>() -
+                                                 shift * Eigen::MatrixXcd::Identity(n, n));
+  Eigen::VectorXcd v = Eigen::VectorXcd::Ones(n);
+  for (int pass = 0; pass < 2; ++pass) {
+    v = lu.solve(v);
+    v /= v.norm();
+  }
+  return describe_mode(l, v, dof_table(params), m.states);
 }
 
 SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
@@ -256,6 +286,65 @@ double least_stable_real_part(const Eigen::MatrixXd& A) {
   return top;
 }
 
+namespace {
+
+// The eigenvalue of A nearest mu with its right and left eigenvectors v and w (held from
+// the last call: each iteration starts from them), by two passes of inverse iteration on
+// one factorisation; false when the pair is not an eigenpair to 1e-8 of A's size.
+bool eigenpair_near(const Eigen::MatrixXd& A, std::complex<double> mu, std::complex<double>& lambda,
+                    Eigen::VectorXcd& v, Eigen::VectorXcd& w) {
+  const int n = static_cast<int>(A.rows());
+  const Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Ac - mu * Eigen::MatrixXcd::Identity(n, n));
+  for (int pass = 0; pass < 2; ++pass) {
+    v = lu.solve(v);
+    v /= v.norm();
+    w = lu.adjoint().solve(w);
+    w /= w.norm();
+  }
+  const std::complex<double> wv = w.dot(v);  // w^H v
+  if (!(std::abs(wv) > 1e-12)) return false;
+  lambda = w.dot(Ac * v) / wv;
+  const double residual = (Ac * v - lambda * v).norm();
+  return std::isfinite(residual) && residual <= 1e-8 * A.cwiseAbs().maxCoeff();
+}
+
+struct HopfPoint {
+  double speed;
+  std::complex<double> eigenvalue;
+  Eigen::VectorXcd shape;
+};
+
+// Where the mode least stable at `hi` crosses the imaginary axis, by Newton's method on
+// Re lambda(V) with d lambda / dV = w^H A'(V) v / w^H v; empty if the iteration leaves
+// [lo, hi], loses its mode or does not settle.
+std::optional<HopfPoint> hopf_point(const SpeedDependentStateMatrix& A, double lo, double hi) {
+  const Eigen::MatrixXd top = A.at(hi);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(top, /*computeEigenvectors=*/false);
+  int k_top = -1;
+  for (int k = 0; k < es.eigenvalues().size(); ++k)
+    if (kept(es.eigenvalues()[k]) && (k_top < 0 || es.eigenvalues()[k].real() > es.eigenvalues()[k_top].real())) k_top = k;
+  if (k_top < 0) return std::nullopt;
+  const int n = static_cast<int>(top.rows());
+  std::complex<double> lambda = es.eigenvalues()[k_top];
+  Eigen::VectorXcd v = Eigen::VectorXcd::Ones(n), w = Eigen::VectorXcd::Ones(n);
+  double V = hi;
+  if (!eigenpair_near(top, lambda * (1.0 + 1e-10) + 1e-12, lambda, v, w)) return std::nullopt;
+  for (int it = 0; it < 10; ++it) {
+    const std::complex<double> slope = w.dot(A.derivative(V).cast<std::complex<double>>() * v) / w.dot(v);
+    if (!(slope.real() > 0.0)) return std::nullopt;  // not rising through the axis here
+    const double step = -lambda.real() / slope.real();
+    const double next = V + step;
+    if (!(next > lo && next < hi)) return std::nullopt;
+    V = next;
+    if (!eigenpair_near(A.at(V), lambda + slope * step, lambda, v, w)) return std::nullopt;
+    if (std::abs(step) < 1e-9 * V) return HopfPoint{V, lambda, v};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
                                           const LinearisationOptions& o,
                                           const std::vector<double>& speeds, double tolerance,
@@ -273,7 +362,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   auto modes_at = [&](double v) {
     return modes(linearised_car(params, table, v, o), StateMatrix{A.at(v), A.states()});
   };
-  auto least_stable_mode = [&](double v) { return modes_at(v).front(); };
+  auto least_stable_at = [&](double v) { return least_stable_mode(params, StateMatrix{A.at(v), A.states()}); };
   if (scan_modes)
     for (double v : speeds) r.scan.push_back({v, modes_at(v)});
   double lo = 0.0, hi = 0.0, g_lo = 0.0, g_hi = 0.0;
@@ -284,7 +373,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
       if (i == 0) {
         r.status = LinearCriticalSpeed::Status::unstable_at_lowest_speed;
         r.speed = speeds[0];
-        r.mode = least_stable_mode(speeds[0]);
+        r.mode = least_stable_at(speeds[0]);
         return r;
       }
       hi = speeds[i];
@@ -298,7 +387,17 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   if (!bracket) {
     r.status = LinearCriticalSpeed::Status::stable_in_range;
     r.speed = speeds.back();
-    r.mode = least_stable_mode(speeds.back());
+    r.mode = least_stable_at(speeds.back());
+    return r;
+  }
+  // The crossing of the mode least stable at hi, taken when every mode is stable just
+  // below it: the growth rate changes sign there, and within the tolerance.
+  ++r.eigen_solutions;  // hopf_point's, at hi
+  if (const std::optional<HopfPoint> hopf = hopf_point(A, lo, hi);
+      hopf && growth(std::max(lo, hopf->speed - 0.5 * tolerance)) < 0.0) {
+    r.status = LinearCriticalSpeed::Status::found;
+    r.speed = hopf->speed;
+    r.mode = describe_mode(hopf->eigenvalue, hopf->shape, dof_table(params), A.states());
     return r;
   }
   // The growth rate is continuous in speed but kinks where the least stable mode changes:
@@ -306,7 +405,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   const Bracket crossing = illinois(growth, lo, hi, g_lo, g_hi, tolerance, 0.0, 100);
   r.status = LinearCriticalSpeed::Status::found;
   r.speed = 0.5 * (crossing.lo + crossing.hi);
-  r.mode = least_stable_mode(crossing.hi);  // the unstable side
+  r.mode = least_stable_at(crossing.hi);  // the unstable side
   return r;
 }
 

@@ -62,6 +62,9 @@ struct Mode {
 // Eigenvalues with their modes, oscillatory and real, sorted by real part (least stable
 // first). Each complex pair appears once (positive imaginary part).
 std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m);
+// modes(car, m).front() from the eigenvalues and one eigenvector (inverse iteration): a
+// third of the cost. `params` give the bodies' inertias that weigh the mode's shape.
+Mode least_stable_mode(const VehicleParams& params, const StateMatrix& m);
 
 // The state matrix's known dependence on speed on tangent track: creepages are relative
 // velocities over V (creep damping ~ 1/V), the gyroscopic and kinematic coupling terms go
@@ -74,6 +77,7 @@ class SpeedDependentStateMatrix {
   SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
                             const LinearisationOptions& options, double v_low, double v_high);
   Eigen::MatrixXd at(double speed) const { return a0_ + speed * a1_ + a2_ / speed; }
+  Eigen::MatrixXd derivative(double speed) const { return a1_ - a2_ / (speed * speed); }  // dA/dV
   const std::vector<int>& states() const { return states_; }
 
  private:
@@ -98,8 +102,11 @@ struct LinearCriticalSpeed {
 };
 
 // Scans `speeds` (ascending) for the first sign change of the least stable mode's real
-// part, from the eigenvalues of A(V) alone, then finds the crossing in that interval by
-// regula falsi (Illinois) to `tolerance` (m/s). The crossing mode's shape is computed
+// part, from the eigenvalues of A(V) alone, then finds the crossing in that interval: by
+// Newton's method on the real part of the mode least stable at the interval's top (its
+// eigenvalue's derivative in V from its left and right eigenvectors), accepted when all
+// modes are stable `tolerance` / 2 below it; else by regula falsi (Illinois) to
+// `tolerance` (m/s). The crossing mode's shape is computed
 // once, at the end; the modes at every scanned speed only with `scan_modes`.
 LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const ContactTable& table,
                                           const LinearisationOptions& options,

@@ -279,5 +279,22 @@ TEST(LinearStability, TheFastSearchFindsTheCrossingOfTheDirectBisection) {
   }
 }
 
+// The least stable mode from the eigenvalues and one inverse iteration is the first of
+// all the modes: the same eigenvalue, and the same shape to the percent it is told in.
+TEST(LinearStability, TheLeastStableModeIsTheFirstOfAllTheModes) {
+  const ContactTable table(testing::new_freight_wheel_table(), testing::kNewFreightWheelFlangeAngle);
+  for (const VehicleParams& p : {testing::baseline_vehicle(), testing::coulomb_vehicle(), testing::radial_vehicle()}) {
+    for (double v : {6.0, 16.7, 26.4, 45.0}) {
+      const FreightCar car = linearised_car(p, table, v, LinearisationOptions{});
+      const StateMatrix m = state_matrix(car);
+      const Mode all = modes(car, m).front();
+      const Mode one = least_stable_mode(p, m);
+      EXPECT_EQ(one.eigenvalue, all.eigenvalue) << v << " m/s";
+      EXPECT_EQ(one.description, all.description) << v << " m/s";
+      EXPECT_EQ(one.frequency, all.frequency);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace truckopt
