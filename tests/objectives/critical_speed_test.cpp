@@ -67,7 +67,9 @@ TEST(CriticalSpeedOnTrack, TheOnsetOnRandomTrackFallsWithTheTracksClass) {
   const CriticalSpeed smooth = critical_speed(c.vehicle, table, o);
   ASSERT_NE(rough.status, CriticalSpeed::Status::unstable_at_lowest_speed);
   EXPECT_GT(smooth.speed, rough.speed);
-  if (rough.status == CriticalSpeed::Status::found) EXPECT_NE(rough.mode.find("class 5"), std::string::npos);
+  if (rough.status == CriticalSpeed::Status::found) {
+    EXPECT_NE(rough.mode.find("class 5"), std::string::npos);
+  }
 }
 
 }  // namespace

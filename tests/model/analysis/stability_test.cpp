@@ -249,7 +249,7 @@ TEST(LinearStability, TheStateMatrixIsAffineInSpeedAndItsReciprocal) {
   }
 }
 
-// The search (eigenvalues of the fitted A(V), regula falsi) against the plain one: modes
+// The search (eigenvalues of the fitted A(V), the Hopf point) against the plain one: modes
 // of the directly formed matrix at each speed, bisected to 1e-4 m/s. The issue asks for
 // agreement within 0.05 m/s; both resolve far finer.
 TEST(LinearStability, TheFastSearchFindsTheCrossingOfTheDirectBisection) {
@@ -275,7 +275,9 @@ TEST(LinearStability, TheFastSearchFindsTheCrossingOfTheDirectBisection) {
     EXPECT_NEAR(fast.speed, 0.5 * (lo + hi), 2e-3);
     EXPECT_LT(fast.eigen_solutions, 25);
     EXPECT_TRUE(fast.scan.empty());
-    EXPECT_NEAR(fast.mode.eigenvalue.real(), 0.0, 1e-2);  // at the crossing
+    // At the crossing: Newton's Hopf point, not regula falsi's bracket end (1e-3 m/s off,
+    // where the real part is about 1e-3 1/s).
+    EXPECT_NEAR(fast.mode.eigenvalue.real(), 0.0, 1e-6);
   }
 }
 
