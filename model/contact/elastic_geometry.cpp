@@ -203,8 +203,8 @@ void WheelRailSide::fade_in(double shift, double c, double s, WheelPatches& P) c
   for (int i = 0; i < P.count; ++i) P.patch[i].hertz_stiffness *= w[i];
 }
 
-bool WheelRailSide::describe(double shift, double roll, double c, double s, double y_w,
-                             PatchGeometry& p) const {
+bool WheelRailSide::describe(double shift, double roll, double y_w, PatchGeometry& p) const {
+  const double c = std::cos(roll), s = std::sin(roll);
   if (!wheel_.contains(y_w)) return false;
   const CurvePoint w = wheel_.at(y_w);
   const double y = shift + y_w * c + w.z * s;
@@ -219,11 +219,7 @@ bool WheelRailSide::describe(double shift, double roll, double c, double s, doub
   p.rolling_radius = w.z;
   p.angle = std::atan(r.dz);
   p.rail_slope = r.dz;
-  p.cos_angle = 1.0 / std::sqrt(1.0 + r.dz * r.dz);
-  p.sin_angle = r.dz * p.cos_angle;
   p.wheel_angle = p.angle - roll;
-  p.cos_wheel_angle = p.cos_angle * c + p.sin_angle * s;
-  p.sin_wheel_angle = p.sin_angle * c - p.cos_angle * s;
   // How the minimum moves: implicit differentiation of dg/dy_w = 0, with
   // dg/dy_w = sin(phi) - R' cos(phi) - z'(y) (cos(phi) + R' sin(phi)).
   const double dy = c + w.dz * s, dy_roll = -y_w * s + w.z * c;  // d y / d y_w, d y / d phi
@@ -235,7 +231,7 @@ bool WheelRailSide::describe(double shift, double roll, double c, double s, doub
   // Principal relative curvatures: along the rolling direction the wheel's normal
   // curvature cos(delta)/R (Meusnier) against the straight rail; across it the convexity of
   // both profiles (the wheel's R'' > 0 in a throat is concave).
-  const double rolling = p.cos_wheel_angle / w.z;
+  const double rolling = std::cos(p.wheel_angle) / w.z;
   const double ww = 1.0 + w.dz * w.dz, rr = 1.0 + r.dz * r.dz;
   const double wheel_convexity = -w.d2z / (ww * std::sqrt(ww));
   const double rail_convexity = -r.d2z / (rr * std::sqrt(rr));
@@ -282,7 +278,7 @@ std::vector<PatchGeometry> WheelRailSide::scan(double shift, double roll) const 
     double y_w = lo + h * i;
     if (refine(shift, c, s, lo + h * (i - 1), lo + h * (i + 1), y_w) != Refined::minimum) continue;
     PatchGeometry p;
-    if (describe(shift, roll, c, s, y_w, p)) out.push_back(p);
+    if (describe(shift, roll, y_w, p)) out.push_back(p);
   }
   return out;
 }
@@ -329,7 +325,7 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
     paths.hi[paths.count++] = std::max(start, y_w) + kPathMargin;
     if (refined == Refined::followed || has_patch_at(out, y_w)) continue;
     PatchGeometry p;
-    if (describe(shift, roll, c, s, y_w, p)) keep_lowest(out, p);
+    if (describe(shift, roll, y_w, p)) keep_lowest(out, p);
   }
   // A loadable seed lost (conformal worn contact moves its minimum several millimetres with
   // a few mrad of roll; a minimum can vanish): the lowest minimum near it, if not found yet.
@@ -338,7 +334,7 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
     if (!search_near(shift, roll, 25e-3, y_w)) continue;
     if (has_patch_at(out, y_w)) continue;
     PatchGeometry p;
-    if (describe(shift, roll, c, s, y_w, p)) keep_lowest(out, p);
+    if (describe(shift, roll, y_w, p)) keep_lowest(out, p);
   }
   std::sort(out.patch.begin(), out.patch.begin() + out.count,
             [](const PatchGeometry& a, const PatchGeometry& b) { return a.wheel_y < b.wheel_y; });

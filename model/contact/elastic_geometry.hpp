@@ -46,9 +46,7 @@ struct PatchGeometry {
   double angle = 0.0;           // of the contact plane to the track plane, rad (the rail's
                                 // slope angle there)
   double rail_slope = 0.0;      // tan(angle)
-  double cos_angle = 1.0, sin_angle = 0.0;  // of angle, from the slope (no trigonometry)
   double wheel_angle = 0.0;     // the same in the wheelset frame (angle - phi), rad
-  double cos_wheel_angle = 1.0, sin_wheel_angle = 0.0;  // of wheel_angle, kept with it
   double per_shift = 0.0;       // d wheel_y / d shift of this minimum, -
   double per_roll = 0.0;        // d wheel_y / d phi, m/rad (how far it moves with the roll)
   HertzShape hertz;             // semi-axes and compliance per unit load
@@ -166,8 +164,7 @@ class WheelRailSide {
   // a few mrad of roll): the lowest local minimum of the sampled gap within `reach` of y_w.
   bool search_near(double shift, double roll, double reach, double& y_w) const;
   // The patch at a refined minimum y_w; false when its point is off either profile's data.
-  // c, s: cos and sin of the roll.
-  bool describe(double shift, double roll, double c, double s, double y_w, PatchGeometry& p) const;
+  bool describe(double shift, double roll, double y_w, PatchGeometry& p) const;
 
   ElasticContactOptions options_;
   UniformCurve wheel_, rail_;

@@ -21,7 +21,7 @@ struct Wheel {
   double alone[kMaxPatchesPerWheel] = {};
   Wheel(const WheelPatches& P, double side_, double load) : patches(P), side(side_) {
     for (int k = 0; k < P.count; ++k) {
-      const double c = P.patch[k].cos_angle;
+      const double c = std::cos(P.patch[k].angle);
       vertical[k] = P.patch[k].hertz_stiffness * c * c * std::sqrt(c);
       // A patch faded out to weight 0 (elastic_geometry.cpp) cannot carry the load alone.
       alone[k] = vertical[k] > 0.0 ? std::cbrt((load / vertical[k]) * (load / vertical[k]))
@@ -95,14 +95,9 @@ bool reference_roll(const WheelPatches& left, const WheelPatches& right, double 
 }
 
 void move_to_roll(WheelPatches& P, double side, double droll) {
-  const double c = std::cos(side * droll), s = std::sin(side * droll);
   for (int k = 0; k < P.count; ++k) {
-    PatchGeometry& q = P.patch[k];
-    q.gap += side * q.gap_roll * droll;
-    q.wheel_angle -= side * droll;
-    const double cw = q.cos_wheel_angle, sw = q.sin_wheel_angle;
-    q.cos_wheel_angle = cw * c + sw * s;
-    q.sin_wheel_angle = sw * c - cw * s;
+    P.patch[k].gap += side * P.patch[k].gap_roll * droll;
+    P.patch[k].wheel_angle -= side * droll;
   }
 }
 
@@ -309,10 +304,10 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
     for (int k = 0; k < P.count; ++k) {
       const PatchGeometry& q = P.patch[k];
       PatchMotion& pm = ev.motion[w][k];
-      const double y = side * q.lateral, r = q.rolling_radius;
+      const double y = side * q.lateral, r = q.rolling_radius, d = q.wheel_angle;
       pm.lateral = y;
-      pm.c = q.cos_angle;
-      pm.s = q.sin_angle;
+      pm.c = std::cos(q.angle);
+      pm.s = std::sin(q.angle);
       pm.normal_constant = q.hertz_stiffness * pm.c * std::sqrt(pm.c);
       pm.cube_root = std::cbrt(pm.normal_constant);
       // Kalker's coefficients at unit n: the semi-axes' constants (a = rolling_axis n).
@@ -326,8 +321,8 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
       pm.k_spin = unit.spin;
       // Creepages at this patch (A.41-A.50 with its own position, radius and angle).
       pm.xi.longitudinal = 1.0 + y * m.curvature - r / r0 - y * m.yaw_rate / V - r * m.spin_rate / V;
-      pm.xi.lateral = (lateral_slip + r * m.roll_rate / V) / q.cos_wheel_angle;
-      pm.xi.spin = -side * q.sin_wheel_angle * spin_axis + q.cos_wheel_angle * yaw_rel;
+      pm.xi.lateral = (lateral_slip + r * m.roll_rate / V) / std::cos(d);
+      pm.xi.spin = -side * std::sin(d) * spin_axis + std::cos(d) * yaw_rel;
     }
   }
 
