@@ -27,21 +27,21 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 13736519.248359211 N/m
+    lateral_stiffness: 5507356.0792462807 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 145939029.37206364 N/m
-    bending_stiffness: 65097.586853995941 N*m
+    shear_stiffness: 104876244.34198841 N/m
+    bending_stiffness: 128846.22621861333 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 18144.761695917823 N
-    vertical_breakout: 4476.5679965526751 N
-    warp_breakout: 2008.9827441436987 N*m
-    centreplate_breakout: 430.12361125027201 N*m
+    lateral_breakout: 63680.425746650137 N
+    vertical_breakout: 3892.1939133529372 N
+    warp_breakout: 2478.2528696446866 N*m
+    centreplate_breakout: 361.56427999560782 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459433.4755338584 N/m
+    longitudinal_stiffness: 1459394.5435048104 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 559716270.08351338 N/m
+    lateral_stiffness: 534657012.61344385 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460029.0666742094 N/m
-    bending_stiffness: 13562.115202913219 N*m
+    shear_stiffness: 1459726.4394473657 N/m
+    bending_stiffness: 13568.778745828931 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

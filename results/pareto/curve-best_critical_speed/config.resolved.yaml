@@ -25,13 +25,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459392.757
+    longitudinal_stiffness: 1459390.467
     longitudinal_damping: 0
-    lateral_stiffness: 573155942.4
+    lateral_stiffness: 581934460.5
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1459522.638
-    bending_stiffness: 13569.48611
+    shear_stiffness: 1459514.105
+    bending_stiffness: 13569.96163
   secondary:
     type: viscous
     wedge_damping: constant

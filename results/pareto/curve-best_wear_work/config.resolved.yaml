@@ -25,7 +25,7 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459423.251
+    longitudinal_stiffness: 1459390.451
     longitudinal_damping: 0
     lateral_stiffness: 1489469.997
     lateral_damping: 0

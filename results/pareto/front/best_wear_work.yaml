@@ -24,7 +24,7 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459423.2505996972 N/m
+    longitudinal_stiffness: 1459390.450791751 N/m
     longitudinal_damping: 0.0 lbf*s/ft
     lateral_stiffness: 1489469.9974494239 N/m
     lateral_damping: 0.0 lbf*s/ft

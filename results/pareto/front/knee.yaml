@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.4810503114 N/m
+    longitudinal_stiffness: 1459390.6034897869 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 3729007.967371081 N/m
+    lateral_stiffness: 3835524.6303540887 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459870.9288162561 N/m
-    bending_stiffness: 13562.303565592891 N*m
+    shear_stiffness: 1459822.4735422519 N/m
+    bending_stiffness: 13565.122653826276 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -27,11 +27,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 68531191.73
+    lateral_stiffness: 1459390.294
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1459390.294
-    bending_stiffness: 13558.17948
+    shear_stiffness: 1459390.329
+    bending_stiffness: 13558.18019
   secondary:
     type: viscous
     wedge_damping: constant
