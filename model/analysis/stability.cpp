@@ -221,6 +221,54 @@ Mode describe_mode(std::complex<double> l, const Eigen::Ref<const Eigen::VectorX
 // The eigenvalues modes() keeps: one of each pair, the rigid modes left out.
 bool kept(std::complex<double> l) { return l.imag() >= 0.0 && std::abs(l) >= 1e-9; }
 
+// The index of the kept eigenvalue with the largest real part, or -1 when none is kept.
+int least_stable(const Eigen::VectorXcd& values) {
+  int top = -1;
+  for (int k = 0; k < values.size(); ++k)
+    if (kept(values[k]) && (top < 0 || values[k].real() > values[top].real())) top = k;
+  return top;
+}
+
+// The eigenvalue of A nearest mu with its right and left eigenvectors v and w (held from
+// the last call: each iteration starts from them), by two passes of inverse iteration on
+// one factorisation; false when the pair is not an eigenpair to 1e-8 of A's size.
+bool eigenpair_near(const Eigen::MatrixXd& A, std::complex<double> mu, std::complex<double>& lambda,
+                    Eigen::VectorXcd& v, Eigen::VectorXcd& w) {
+  const int n = static_cast<int>(A.rows());
+  const Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Ac - mu * Eigen::MatrixXcd::Identity(n, n));
+  for (int pass = 0; pass < 2; ++pass) {
+    v = lu.solve(v);
+    v /= v.norm();
+    w = lu.adjoint().solve(w);
+    w /= w.norm();
+  }
+  const std::complex<double> wv = w.dot(v);  // w^H v
+  if (!(std::abs(wv) > 1e-12)) return false;
+  lambda = w.dot(Ac * v) / wv;
+  const double residual = (Ac * v - lambda * v).norm();
+  return std::isfinite(residual) && residual <= 1e-8 * A.cwiseAbs().maxCoeff();
+}
+
+// A's least stable mode: its eigenvalue from the eigenvalues alone, its vectors by inverse
+// iteration at it, nudged off it by a relative 1e-10 so that the factors stay finite (each
+// pass shrinks every other component by 1e-10 or more); `refined` is the Rayleigh quotient
+// and `accurate` eigenpair_near's verdict.
+struct LeastStable {
+  std::complex<double> value, refined;
+  Eigen::VectorXcd right, left;
+  bool accurate = false;
+};
+std::optional<LeastStable> least_stable_pair(const Eigen::MatrixXd& A) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
+  const int top = least_stable(es.eigenvalues());
+  if (top < 0) return std::nullopt;
+  const int n = static_cast<int>(A.rows());
+  LeastStable p{es.eigenvalues()[top], 0.0, Eigen::VectorXcd::Ones(n), Eigen::VectorXcd::Ones(n)};
+  p.accurate = eigenpair_near(A, p.value * (1.0 + 1e-10) + 1e-12, p.refined, p.right, p.left);
+  return p;
+}
+
 }  // namespace
 
 std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
@@ -236,24 +284,9 @@ std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
 }
 
 Mode least_stable_mode(const VehicleParams& params, const StateMatrix& m) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(m.A, /*computeEigenvectors=*/false);
-  int top = -1;
-  for (int k = 0; k < es.eigenvalues().size(); ++k)
-    if (kept(es.eigenvalues()[k]) && (top < 0 || es.eigenvalues()[k].real() > es.eigenvalues()[top].real())) top = k;
-  if (top < 0) throw std::runtime_error("least stable mode: the state matrix has no modes");
-  const std::complex<double> l = es.eigenvalues()[top];
-  // Inverse iteration at the eigenvalue, nudged off it by a relative 1e-10 so that the
-  // factors stay finite: each pass shrinks every other component by 1e-10 or more.
-  const int n = static_cast<int>(m.A.rows());
-  const std::complex<double> shift = l * (1.0 + 1e-10) + std::complex<double>(1e-12, 0.0);
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(m.A.cast<std::complex<double>>() -
-                                                 shift * Eigen::MatrixXcd::Identity(n, n));
-  Eigen::VectorXcd v = Eigen::VectorXcd::Ones(n);
-  for (int pass = 0; pass < 2; ++pass) {
-    v = lu.solve(v);
-    v /= v.norm();
-  }
-  return describe_mode(l, v, dof_table(params), m.states);
+  const std::optional<LeastStable> p = least_stable_pair(m.A);
+  if (!p) throw std::runtime_error("least stable mode: the state matrix has no modes");
+  return describe_mode(p->value, p->right, dof_table(params), m.states);
 }
 
 SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
@@ -278,36 +311,11 @@ SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params
 
 double least_stable_real_part(const Eigen::MatrixXd& A) {
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
-  double top = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k < es.eigenvalues().size(); ++k) {
-    const std::complex<double> l = es.eigenvalues()[k];
-    if (std::abs(l) >= 1e-9) top = std::max(top, l.real());
-  }
-  return top;
+  const int top = least_stable(es.eigenvalues());
+  return top < 0 ? -std::numeric_limits<double>::infinity() : es.eigenvalues()[top].real();
 }
 
 namespace {
-
-// The eigenvalue of A nearest mu with its right and left eigenvectors v and w (held from
-// the last call: each iteration starts from them), by two passes of inverse iteration on
-// one factorisation; false when the pair is not an eigenpair to 1e-8 of A's size.
-bool eigenpair_near(const Eigen::MatrixXd& A, std::complex<double> mu, std::complex<double>& lambda,
-                    Eigen::VectorXcd& v, Eigen::VectorXcd& w) {
-  const int n = static_cast<int>(A.rows());
-  const Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Ac - mu * Eigen::MatrixXcd::Identity(n, n));
-  for (int pass = 0; pass < 2; ++pass) {
-    v = lu.solve(v);
-    v /= v.norm();
-    w = lu.adjoint().solve(w);
-    w /= w.norm();
-  }
-  const std::complex<double> wv = w.dot(v);  // w^H v
-  if (!(std::abs(wv) > 1e-12)) return false;
-  lambda = w.dot(Ac * v) / wv;
-  const double residual = (Ac * v - lambda * v).norm();
-  return std::isfinite(residual) && residual <= 1e-8 * A.cwiseAbs().maxCoeff();
-}
 
 struct HopfPoint {
   double speed;
@@ -319,17 +327,11 @@ struct HopfPoint {
 // Re lambda(V) with d lambda / dV = w^H A'(V) v / w^H v; empty if the iteration leaves
 // [lo, hi], loses its mode or does not settle.
 std::optional<HopfPoint> hopf_point(const SpeedDependentStateMatrix& A, double lo, double hi) {
-  const Eigen::MatrixXd top = A.at(hi);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(top, /*computeEigenvectors=*/false);
-  int k_top = -1;
-  for (int k = 0; k < es.eigenvalues().size(); ++k)
-    if (kept(es.eigenvalues()[k]) && (k_top < 0 || es.eigenvalues()[k].real() > es.eigenvalues()[k_top].real())) k_top = k;
-  if (k_top < 0) return std::nullopt;
-  const int n = static_cast<int>(top.rows());
-  std::complex<double> lambda = es.eigenvalues()[k_top];
-  Eigen::VectorXcd v = Eigen::VectorXcd::Ones(n), w = Eigen::VectorXcd::Ones(n);
+  std::optional<LeastStable> p = least_stable_pair(A.at(hi));
+  if (!p || !p->accurate) return std::nullopt;
+  std::complex<double> lambda = p->refined;
+  Eigen::VectorXcd &v = p->right, &w = p->left;
   double V = hi;
-  if (!eigenpair_near(top, lambda * (1.0 + 1e-10) + 1e-12, lambda, v, w)) return std::nullopt;
   for (int it = 0; it < 10; ++it) {
     const std::complex<double> slope = w.dot(A.derivative(V).cast<std::complex<double>>() * v) / w.dot(v);
     if (!(slope.real() > 0.0)) return std::nullopt;  // not rising through the axis here

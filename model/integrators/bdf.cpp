@@ -59,12 +59,13 @@ SUNLinearSolver make_eigen_lu(SUNContext context, int n) {
 struct Bdf::Sundials {
   // The last difference-quotient Jacobian, kept here rather than in CVODE's saved copy:
   // the Newton matrix I - gamma J is formed from it in one vectorised pass (CVODE's own
-  // copy and scale-add of its dense matrices took 5 % of a curve entry).
+  // copy and scale-add of its dense matrices took 5 % of a curve entry). A column whose
+  // right-hand side failed leaves it half written: not valid until formed again.
   Eigen::MatrixXd jacobian_saved;
   bool jacobian_valid = false;
   SUNContext context = nullptr;
   N_Vector y = nullptr, scratch = nullptr, atol = nullptr;
-  SUNMatrix jacobian = nullptr;
+  SUNMatrix newton_matrix = nullptr;  // I - gamma J, factorised by the Eigen LU
   SUNLinearSolver solver = nullptr;
   void* cvode = nullptr;
   bool initialised = false;
@@ -73,7 +74,7 @@ struct Bdf::Sundials {
   ~Sundials() {
     if (cvode) CVodeFree(&cvode);
     if (solver) SUNLinSolFree(solver);
-    if (jacobian) SUNMatDestroy(jacobian);
+    if (newton_matrix) SUNMatDestroy(newton_matrix);
     for (N_Vector v : {y, scratch, atol})
       if (v) N_VDestroy(v);
     if (context) SUNContext_Free(&context);
@@ -152,11 +153,11 @@ Bdf::Bdf(int n, BdfOptions options)
   s_->atol = N_VNew_Serial(n, s_->context);
   std::copy(opt_.absolute_tolerance.begin(), opt_.absolute_tolerance.end(),
             N_VGetArrayPointer(s_->atol));
-  s_->jacobian = SUNDenseMatrix(n, n, s_->context);
+  s_->newton_matrix = SUNDenseMatrix(n, n, s_->context);
   s_->jacobian_saved.resize(n, n);
   s_->solver = make_eigen_lu(s_->context, n);
   s_->cvode = CVodeCreate(CV_BDF, s_->context);
-  if (!s_->y || !s_->scratch || !s_->atol || !s_->jacobian || !s_->solver || !s_->cvode)
+  if (!s_->y || !s_->scratch || !s_->atol || !s_->newton_matrix || !s_->solver || !s_->cvode)
     throw std::runtime_error("BDF: SUNDIALS could not allocate");
 }
 
@@ -172,7 +173,7 @@ bool Bdf::start(double t, const double* x) {
     CVodeSetErrHandlerFn(m, BdfCallbacks::quiet, nullptr);
     CVodeSetUserData(m, this);
     CVodeSVtolerances(m, opt_.relative_tolerance, s_->atol);
-    CVodeSetLinearSolver(m, s_->solver, s_->jacobian);
+    CVodeSetLinearSolver(m, s_->solver, s_->newton_matrix);
     CVodeSetLinSysFn(m, BdfCallbacks::linear_system);
     CVodeSetMaxStep(m, opt_.max_step);
     CVodeSetMaxOrd(m, opt_.max_order);
@@ -196,7 +197,6 @@ bool Bdf::start(double t, const double* x) {
   }
   CVodeSetInitStep(m, opt_.initial_step);  // 0: CVODE estimates it
   s_->t_stop = std::numeric_limits<double>::quiet_NaN();
-  s_->jacobian_valid = false;  // a restart forms a fresh Jacobian
   t_ = t_old_ = t;
   roots_found_.assign(static_cast<std::size_t>(root_count_), 0);
   return true;
