@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# Executables export their symbols to the modules they open (problems/pagmo_module.hpp).
+# Executables export their symbols to the modules they open (problems/module_loader.hpp).
 set(CMAKE_ENABLE_EXPORTS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # The libraries link into the Python module (a shared object) as well as the executables.

@@ -65,7 +65,8 @@ struct CalibrationResult {
   std::vector<std::string> warnings;
 };
 
-// Fits `space`'s variables of `base`, starting from `start` (SI, one per variable).
+// Fits `space`'s variables of `base`, starting from `start` (SI, one per variable). Opens
+// the Ceres module (module_loader.hpp) on its first call.
 CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
                             const std::vector<CalibrationTarget>& targets, const std::vector<double>& start,
                             const CalibrationOptions& options);
@@ -75,4 +76,13 @@ CalibrationResult calibrate(const VehicleParams& base, const DesignSpace& space,
 std::vector<std::vector<double>> simulated_channels(const VehicleParams& car, const CalibrationTarget& target,
                                                     std::string* status = nullptr);
 
+// The module's table, and the module opened once.
+struct CeresModule {
+  CalibrationResult (*fit)(const VehicleParams&, const DesignSpace&, const std::vector<CalibrationTarget>&,
+                           const std::vector<double>&, const CalibrationOptions&);
+};
+const CeresModule& ceres_module();
+
 }  // namespace truckopt
+
+extern "C" const truckopt::CeresModule* truckopt_ceres_module();

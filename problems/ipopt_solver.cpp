@@ -1,3 +1,4 @@
+// The Ipopt module, libtruckopt_ipopt.so (module_loader.hpp).
 #include "ipopt_solver.hpp"
 
 #include <stdexcept>
@@ -149,19 +150,8 @@ class Nlp : public Ipopt::TNLP {
   OptimizeResult best_;
 };
 
-}  // namespace
-
-bool IpoptOptions::IsValid(std::string* why) const {
-  if (max_iterations >= 1 && tolerance > 0 && difference_step > 0) return true;
-  if (why)
-    *why = "ipopt options: max_iterations must be at least 1, the tolerance and the difference step positive";
-  return false;
-}
-
-OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>& x0,
-                              const IpoptOptions& o) {
-  std::string why;
-  if (!o.IsValid(&why)) throw std::invalid_argument(why);
+// The options are checked by minimize_ipopt (solver_doors.cpp) before the module opens.
+OptimizeResult minimize(const Problem& problem, const std::vector<double>& x0, const IpoptOptions& o) {
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, x0, o);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
@@ -178,4 +168,9 @@ OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>&
   return nlp->result();
 }
 
+constexpr IpoptModule kModule{&minimize};
+
+}  // namespace
 }  // namespace truckopt
+
+extern "C" const truckopt::IpoptModule* truckopt_ipopt_module() { return &truckopt::kModule; }

@@ -20,8 +20,17 @@ struct IpoptOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Throws std::invalid_argument for options that are not IsValid.
+// Throws std::invalid_argument for options that are not IsValid. Opens the Ipopt module
+// (module_loader.hpp) on its first call.
 OptimizeResult minimize_ipopt(const Problem& problem, const std::vector<double>& x0,
                               const IpoptOptions& options);
 
+// The module's table, and the module opened once.
+struct IpoptModule {
+  OptimizeResult (*minimize)(const Problem&, const std::vector<double>&, const IpoptOptions&);
+};
+const IpoptModule& ipopt_module();
+
 }  // namespace truckopt
+
+extern "C" const truckopt::IpoptModule* truckopt_ipopt_module();

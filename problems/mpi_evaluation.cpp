@@ -1,3 +1,4 @@
+// The MPI module, libtruckopt_mpi.so (module_loader.hpp); mpi_session.cpp opens it.
 #include "mpi_evaluation.hpp"
 
 #include <mpi.h>
@@ -6,7 +7,6 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <exception>
@@ -22,12 +22,17 @@ namespace truckopt {
 namespace {
 
 constexpr int kResultTag = 7;
-bool g_active = false;
 
-bool launched_by_mpirun() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-    if (std::getenv(v)) return true;
-  return false;
+int rank() {
+  int r = 0;
+  PMPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int size() {
+  int n = 1;
+  PMPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
 }
 
 // A batch header: the number of designs (0: no more batches) and their dimension.
@@ -115,10 +120,7 @@ std::vector<std::vector<double>> receive_batch(const Header& h) {
   return xs;
 }
 
-}  // namespace
-
-MpiSession::MpiSession(int& argc, char**& argv) {
-  if (!launched_by_mpirun()) return;
+void start(int& argc, char**& argv) {
   int provided = 0;
   // Results are sent from the evaluation threads, one at a time (their callback is
   // serialised), so SERIALIZED suffices.
@@ -127,35 +129,17 @@ MpiSession::MpiSession(int& argc, char**& argv) {
     PMPI_Finalize();
     throw std::runtime_error("mpi: the MPI library does not support MPI_THREAD_SERIALIZED");
   }
-  g_active = true;
 }
 
-MpiSession::~MpiSession() {
-  if (g_active) PMPI_Finalize();
-  g_active = false;
-}
+void finish() { PMPI_Finalize(); }
 
-int MpiSession::rank() {
-  int r = 0;
-  if (g_active) PMPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-int MpiSession::size() {
-  int n = 1;
-  if (g_active) PMPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
-
-MpiProblem::~MpiProblem() {
-  if (!g_active || MpiSession::size() == 1) return;
+void release() {
   Header stop;
   broadcast_header(stop);
 }
 
-std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<double>>& xs,
-                                                  const EvaluationFinished& finished) const {
-  if (!g_active || MpiSession::size() == 1 || xs.empty()) return inner_.batch_fitness(xs, finished);
+std::vector<Evaluation> spread(const Problem& inner, std::size_t threads, const std::vector<std::vector<double>>& xs,
+                               const EvaluationFinished& finished) {
   Header h{xs.size(), xs.front().size()};
   broadcast_header(h);
   std::vector<double> flat;
@@ -164,7 +148,7 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
 
   // Dynamic scheduling: a dispatcher thread (the only one to call MPI during the batch)
   // answers the other ranks' requests from the queue and collects their results, while
-  // this thread's evaluations take from the same queue, `threads_` designs at a time.
+  // this thread's evaluations take from the same queue, `threads` designs at a time.
   // Every design's evaluation is deterministic, so which rank ran it changes nothing.
   std::vector<Evaluation> out(xs.size());
   WorkQueue queue(xs.size());
@@ -181,10 +165,10 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
       // handed out has come back (a rank asks for its next designs before it runs these).
       std::size_t outstanding = 0;
       // Designs each rank holds, and how many it takes at a time (rank 0: its threads).
-      std::vector<std::size_t> held(static_cast<std::size_t>(MpiSession::size()), 0);
+      std::vector<std::size_t> held(static_cast<std::size_t>(size()), 0);
       std::vector<std::size_t> takes(held.size(), 0);
-      takes[0] = static_cast<std::size_t>(threads_);
-      for (int released = 0; released < MpiSession::size() - 1 || outstanding > 0;) {
+      takes[0] = static_cast<std::size_t>(threads);
+      for (int released = 0; released < size() - 1 || outstanding > 0;) {
         // Polled with a nap, not a blocking probe: Open MPI's blocking calls spin, and this
         // thread shares rank 0's cores with its evaluations. The naps cost no rank any
         // waiting: each has its next designs asked for before it needs them.
@@ -240,9 +224,9 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
   std::exception_ptr local_error;
   try {
     for (;;) {
-      const std::vector<std::uint64_t> work = queue.take(threads_);
+      const std::vector<std::uint64_t> work = queue.take(threads);
       if (work.empty()) break;
-      run_designs(inner_, xs, work, record);
+      run_designs(inner, xs, work, record);
     }
   } catch (...) {  // the dispatcher must still release the other ranks before this leaves
     local_error = std::current_exception();
@@ -254,8 +238,7 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
   return out;
 }
 
-void serve_evaluations(const Problem& inner, int threads) {
-  if (!g_active) return;
+void serve(const Problem& inner, int threads) {
   for (;;) {
     Header h;
     broadcast_header(h);
@@ -289,4 +272,9 @@ void serve_evaluations(const Problem& inner, int threads) {
   }
 }
 
+constexpr MpiModule kModule{&start, &finish, &rank, &size, &spread, &release, &serve};
+
+}  // namespace
 }  // namespace truckopt
+
+extern "C" const truckopt::MpiModule* truckopt_mpi_module() { return &truckopt::kModule; }

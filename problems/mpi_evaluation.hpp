@@ -56,4 +56,21 @@ class MpiProblem : public Problem {
 // evaluate them, until it is done.
 void serve_evaluations(const Problem& inner, int threads = 1);
 
+// The module's table (MPI initialised and finished, this rank and the number of ranks, a
+// batch spread over the ranks, the others released, a rank serving), and the module
+// opened once: by MpiSession, only under mpirun.
+struct MpiModule {
+  void (*start)(int&, char**&);
+  void (*finish)();
+  int (*rank)();
+  int (*size)();
+  std::vector<Evaluation> (*spread)(const Problem&, std::size_t threads, const std::vector<std::vector<double>>&,
+                                    const EvaluationFinished&);
+  void (*release)();
+  void (*serve)(const Problem&, int threads);
+};
+const MpiModule& mpi_module();
+
 }  // namespace truckopt
+
+extern "C" const truckopt::MpiModule* truckopt_mpi_module();

@@ -1,0 +1,63 @@
+#include "module_loader.hpp"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <climits>
+#include <stdexcept>
+
+#include "calibration.hpp"
+#include "ipopt_solver.hpp"
+#include "mpi_evaluation.hpp"
+#include "pagmo_module.hpp"
+
+namespace truckopt {
+
+namespace {
+
+// The folder of the running executable (the modules are built beside it).
+std::string executable_folder() {
+  char path[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+  if (n <= 0) return ".";
+  const std::string exe(path, static_cast<std::size_t>(n));
+  const std::size_t slash = exe.rfind('/');
+  return slash == std::string::npos ? "." : exe.substr(0, slash);
+}
+
+}  // namespace
+
+void* module_symbol(const std::string& file, const char* entry, const char* needed_for) {
+  const std::string beside = executable_folder() + "/" + file;
+  void* handle = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);  // LD_LIBRARY_PATH
+  if (!handle)
+    throw std::runtime_error(std::string(needed_for) + " needs the module " + beside + ", which did not load: " +
+                             dlerror());
+  void* symbol = dlsym(handle, entry);
+  if (!symbol) throw std::runtime_error(beside + ": no entry point " + entry);
+  return symbol;
+}
+
+// Each module opened once, thread-safe (a function's static).
+const PagmoModule& pagmo_module() {
+  static const PagmoModule& m = open_module<PagmoModule>("libtruckopt_pagmo.so", "truckopt_pagmo_module", "the Pareto front");
+  return m;
+}
+
+const IpoptModule& ipopt_module() {
+  static const IpoptModule& m = open_module<IpoptModule>("libtruckopt_ipopt.so", "truckopt_ipopt_module", "Ipopt");
+  return m;
+}
+
+const CeresModule& ceres_module() {
+  static const CeresModule& m = open_module<CeresModule>("libtruckopt_ceres.so", "truckopt_ceres_module", "calibration");
+  return m;
+}
+
+const MpiModule& mpi_module() {
+  static const MpiModule& m = open_module<MpiModule>("libtruckopt_mpi.so", "truckopt_mpi_module", "a run under mpirun");
+  return m;
+}
+
+}  // namespace truckopt
