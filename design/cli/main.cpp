@@ -1,7 +1,11 @@
 // truckopt: the command people run.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -34,6 +38,22 @@
 #include "cli/synth_command.hpp"
 
 namespace {
+
+// The main heap grows once by 32 MB, and its 2 MB-aligned part is given to transparent huge
+// pages where the kernel grants them on request (the madvise mode, Debian's default). On
+// a virtual machine a page fault costs about 9 us: a `truckopt simulate` faulted 1,656
+// times, 593 with huge pages, and took 7-11 % less time (farm-bench, two runs of 21
+// pairs). With huge pages off, or another allocator (the sanitizers'), nothing changes.
+void back_heap_with_huge_pages() {
+  constexpr std::size_t kReserve = 32u << 20, kHuge = 2u << 20, kDefaultTopPad = 128u << 10;
+  mallopt(M_TOP_PAD, kReserve);
+  void* grow = std::malloc(1u << 20);  // more than the initial heap holds: it grows by kReserve
+  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(grow) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
+  if (grow && hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  std::free(grow);
+  mallopt(M_TOP_PAD, kDefaultTopPad);
+}
 
 // Runs the command the user asked for; every exception it lets out reaches main's one handler.
 int run(int argc, char** argv) {
@@ -241,6 +261,7 @@ int main(int argc, char** argv) {
   // faults were a sixth of a whole `truckopt simulate` (2,800 of them; 1,900 with this).
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  back_heap_with_huge_pages();
   truckopt::install_terminate_handler();
   try {
     const truckopt::MpiSession mpi(argc, argv);  // only under mpirun
