@@ -75,8 +75,12 @@ TEST(Tutorial, EveryCommandRuns) {
   // Section 4: the warp breakout is determined, the lateral wedge's is not.
   const nlohmann::json fit = testing::read_json(work / "fit" / "fit.json");
   for (const auto& p : fit["parameters"]) {
-    if (p["name"] == "T_W0") EXPECT_TRUE(p["determined"].get<bool>());
-    if (p["name"] == "F_Y0") EXPECT_FALSE(p["determined"].get<bool>());
+    if (p["name"] == "T_W0") {
+      EXPECT_TRUE(p["determined"].get<bool>());
+    }
+    if (p["name"] == "F_Y0") {
+      EXPECT_FALSE(p["determined"].get<bool>());
+    }
   }
 }
 

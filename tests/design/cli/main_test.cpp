@@ -120,8 +120,8 @@ namespace {
 // `simulate worn` failed ("cannot open file") where a study's `base: worn` worked.
 TEST(Main, EveryCommandThatTakesACaseTakesACatalogName) {
   const testing::TempFolder dir;
-  for (const std::string& command : {"simulate radial --no-figures", "stability radial --no-figures --speeds 10:40:4",
-                                     "synth radial --channels ws1_aoa"}) {
+  for (const std::string command : {"simulate radial --no-figures", "stability radial --no-figures --speeds 10:40:4",
+                                    "synth radial --channels ws1_aoa"}) {
     SCOPED_TRACE(command);
     const testing::CliResult r = testing::run_cli(command + " --out " + (dir / "run").string(), dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
