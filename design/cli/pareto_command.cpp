@@ -134,9 +134,15 @@ plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-domi
      '' every ::1 using 2:3:1 with labels center offset 0,1.1 notitle
 set title 'the front'
 set offsets graph 0.08, graph 0.08, graph 0.1, graph 0.05
+# A named design's label runs inward from the front's ends, so the end ones stay inside.
+stats 'front.csv' every ::1 using {3} nooutput name 'X'
+if (!exists("X_max")) {{ X_min = 0; X_max = 0 }}
+third = (X_max - X_min) / 3.0
 plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
      'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes', \
-     '' every ::1 using 2:3:1 with labels offset 0,1.5 notitle
+     '' every ::1 using 2:($2 < X_min + third ? $3 : NaN):1 with labels left offset -1,1.5 notitle, \
+     '' every ::1 using 2:($2 >= X_min + third && $2 <= X_max - third ? $3 : NaN):1 with labels offset 0,1.5 notitle, \
+     '' every ::1 using 2:($2 > X_max - third ? $3 : NaN):1 with labels right offset 1,1.5 notitle
 unset multiplot
 unset output
 set terminal pngcairo size 900,540 noenhanced
