@@ -150,7 +150,7 @@ class Nlp : public Ipopt::TNLP {
   OptimizeResult best_;
 };
 
-// The options are checked by minimize_ipopt (solver_doors.cpp) before the module opens.
+// The options are checked by minimize_ipopt (ipopt_options.cpp) before the module opens.
 OptimizeResult minimize(const Problem& problem, const std::vector<double>& x0, const IpoptOptions& o) {
   Ipopt::SmartPtr<Nlp> nlp = new Nlp(problem, x0, o);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

@@ -39,25 +39,17 @@ void* module_symbol(const std::string& file, const char* entry, const char* need
   return symbol;
 }
 
-// Each module opened once, thread-safe (a function's static).
 const PagmoModule& pagmo_module() {
-  static const PagmoModule& m = open_module<PagmoModule>("libtruckopt_pagmo.so", "truckopt_pagmo_module", "the Pareto front");
-  return m;
+  return open_module<PagmoModule>("libtruckopt_pagmo.so", "truckopt_pagmo_module", "the Pareto front");
 }
-
 const IpoptModule& ipopt_module() {
-  static const IpoptModule& m = open_module<IpoptModule>("libtruckopt_ipopt.so", "truckopt_ipopt_module", "Ipopt");
-  return m;
+  return open_module<IpoptModule>("libtruckopt_ipopt.so", "truckopt_ipopt_module", "Ipopt");
 }
-
 const CeresModule& ceres_module() {
-  static const CeresModule& m = open_module<CeresModule>("libtruckopt_ceres.so", "truckopt_ceres_module", "calibration");
-  return m;
+  return open_module<CeresModule>("libtruckopt_ceres.so", "truckopt_ceres_module", "calibration");
 }
-
 const MpiModule& mpi_module() {
-  static const MpiModule& m = open_module<MpiModule>("libtruckopt_mpi.so", "truckopt_mpi_module", "a run under mpirun");
-  return m;
+  return open_module<MpiModule>("libtruckopt_mpi.so", "truckopt_mpi_module", "a run under mpirun");
 }
 
 }  // namespace truckopt

@@ -17,11 +17,13 @@ namespace truckopt {
 // the file, what it is `needed_for`, and the loader's reason.
 void* module_symbol(const std::string& file, const char* entry, const char* needed_for);
 
-// The table a module's entry, `const Table* entry()`, returns.
+// The table a module's entry, `const Table* entry()`, returns; each Table's module is
+// opened once (thread-safe: a function's static), its first call's arguments name it.
 template <class Table>
 const Table& open_module(const std::string& file, const char* entry, const char* needed_for) {
   using Entry = const Table* (*)();
-  return *reinterpret_cast<Entry>(module_symbol(file, entry, needed_for))();
+  static const Table& table = *reinterpret_cast<Entry>(module_symbol(file, entry, needed_for))();
+  return table;
 }
 
 }  // namespace truckopt
