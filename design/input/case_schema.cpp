@@ -28,9 +28,15 @@ bool set_profile(CurveEntryCase& c, const std::string& t) {
   return true;
 }
 
+// A switch: on or off, as the files write it, or a YAML boolean (a case loaded and dumped
+// again by PyYAML, or built from a Python dict with True, comes back as true or false).
 bool set_on_off(bool& flag, const std::string& t) {
-  if (t != "on" && t != "off") return false;
-  flag = t == "on";
+  auto among = [&](std::initializer_list<const char*> words) {
+    return std::any_of(words.begin(), words.end(), [&](const char* w) { return t == w; });
+  };
+  if (among({"on", "true", "True", "TRUE"})) flag = true;
+  else if (among({"off", "false", "False", "FALSE"})) flag = false;
+  else return false;
   return true;
 }
 
@@ -109,13 +115,15 @@ const std::vector<CaseKey>& case_keys() {
               [](const CurveEntryCase& c) -> double { return c.simulation.stiff.max_order; },
               [](CurveEntryCase& c, double v) { c.simulation.stiff.max_order = static_cast<int>(v); }, nullptr,
               nullptr},
-      CaseKey{"run", "bdf_events", KeyKind::choice, false, dim::none, Domain::any, 0, 0, "expected on or off",
+      CaseKey{"run", "bdf_events", KeyKind::choice, false, dim::none, Domain::any, 0, 0,
+              "expected on or off (or true or false)",
               nullptr, nullptr,
               [](const CurveEntryCase& c) { return std::string(c.simulation.stiff.events ? "on" : "off"); },
               set_events},
 
       // The model's options beyond the thesis (freight_car.hpp, ModelOptions).
-      CaseKey{"model", "track_twist", KeyKind::choice, false, dim::none, Domain::any, 0, 0, "expected on or off",
+      CaseKey{"model", "track_twist", KeyKind::choice, false, dim::none, Domain::any, 0, 0,
+              "expected on or off (or true or false)",
               nullptr, nullptr, [](const CurveEntryCase& c) { return std::string(c.track_twist ? "on" : "off"); },
               [](CurveEntryCase& c, const std::string& t) { return set_on_off(c.track_twist, t); }},
       CaseKey{"model", "load_transfer", KeyKind::choice, false, dim::none, Domain::any, 0, 0,

@@ -40,7 +40,7 @@ def test_a_case_from_a_dict_and_its_keys_by_path():
     assert case.name.endswith("(with track.degree_of_curve=3 deg)")  # as the CLI titles it
     assert "radius: 582.19" in case.resolved()  # R = 50 ft / sin(1.5 deg)
     yaml = pytest.importorskip("yaml")
-    as_dict = yaml.load(truckopt.Case("radial").resolved(), Loader=yaml.BaseLoader)  # on/off stay words
+    as_dict = yaml.safe_load(truckopt.Case("radial").resolved())  # on/off come back as True/False
     as_dict["run"]["speed"] = "40 mph"  # units as strings, as in the files
     summary, _ = truckopt.simulate(truckopt.Case(as_dict))
     assert summary["speed_mps"] == pytest.approx(40 * 0.44704, rel=1e-12)

@@ -224,6 +224,19 @@ TEST(CasePlausibility, ASpeedThatNeedsAnImpossibleSuperelevationNamesTheSpeed) {
             std::string::npos);
 }
 
+// A switch reads as on/off or as a YAML boolean (PyYAML writes a loaded case's on back as
+// true), and anything else is refused with its key.
+TEST(CaseSwitches, OnOffAndYamlBooleansAreRead) {
+  for (const auto& [word, on] : {std::pair{"on", true}, {"true", true}, {"True", true}, {"off", false},
+                                 {"false", false}, {"FALSE", false}}) {
+    const std::string y = std::string(catalog_yaml("baseline")) + "model: {track_twist: " + word + "}\n";
+    EXPECT_EQ(read_case(parse_yaml(y, "case.yaml"), "case.yaml").track_twist, on) << word;
+  }
+  const std::string bad = error_of(std::string(catalog_yaml("baseline")) + "model: {track_twist: yes}\n");
+  EXPECT_NE(bad.find("key 'model.track_twist': expected on or off (or true or false), got 'yes'"), std::string::npos)
+      << bad;
+}
+
 // The first unknown key is the error, before a bad value read earlier in the file.
 TEST(CaseUnknownKey, TheFirstUnknownKeyIsRefusedBeforeAnyValueIsRead) {
   const std::string m = error_of(baseline_with("friction_coefficient: 0.5", "friction_coefficient: -0.5") +
