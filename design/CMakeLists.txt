@@ -35,6 +35,7 @@ add_library(truckopt_design
   cli/progress.cpp
   cli/sensitivity_command.cpp
   cli/simulate_command.cpp
+  cli/study_run.cpp
   cli/regime_command.cpp
   cli/stability_command.cpp
   cli/sweep_command.cpp

@@ -1,7 +1,7 @@
-#include "cli/interrupt.hpp"
 #include "cli/failure.hpp"
 #include "cli/optimize_command.hpp"
 #include "cli/progress.hpp"
+#include "cli/study_run.hpp"
 
 #include <unistd.h>
 
@@ -138,17 +138,12 @@ int run_optimize(const OptimizeArgs& a) {
     return report_command_failure(e);
   }
   try {
-    const auto problem = make_curving_problem(s.setup, s.constrained);
-    const MpiProblem spread(*problem, s.setup->threads);  // from here on, leaving releases the other ranks
-    RunDirectory dir(a.out, "optimize", a.resume ? FolderUse::resume : FolderUse::fresh);
-    const auto db = open_evaluations(dir.path(), a.resume, s.identity);
-    resume_on_interrupt(resume_command("optimize", a, dir.path()));
-    CachedProblem cached(spread, db);
-    std::vector<std::string> names;
-    for (const Scenario& sc : s.setup->scenarios) names.push_back(sc.name);
+    const StudyRun run(s, "optimize", a);  // from here on, leaving releases the other ranks
+    const RunDirectory& dir = run.dir;
+    const CachedProblem& cached = run.cached;
     const std::size_t n = s.setup->space.size();
     const std::size_t total = 1 + static_cast<std::size_t>(s.solver.max_evaluations) * (s.ipopt ? 2 * n + 1 : 1);
-    const Progress progress(cached, names, total);
+    const Progress progress(cached, run.scenario_names, total);
     const std::vector<double> x0 = s.setup->space.baseline_unit();
     const double baseline = progress.fitness(x0)[0];
     IpoptOptions io;
@@ -180,7 +175,7 @@ int run_optimize(const OptimizeArgs& a) {
     // The best design's own numbers per scenario, as `truckopt simulate best.yaml` gives
     // them for the first scenario: its outcome, as evaluated (the solvers return a point
     // they evaluated, so this is the database's record, not a new run).
-    const std::optional<Evaluation> recorded = db->find(r.x);
+    const std::optional<Evaluation> recorded = run.db->find(r.x);
     const Outcome best_outcome = recorded ? recorded->outcome : cached.evaluation(r.x).outcome;
     nlohmann::json per = nlohmann::json::array();
     for (std::size_t i = 0; i < best_outcome.scenarios.size(); ++i) {

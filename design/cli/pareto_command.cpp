@@ -1,7 +1,7 @@
-#include "cli/interrupt.hpp"
 #include "cli/failure.hpp"
 #include "cli/pareto_command.hpp"
 #include "cli/progress.hpp"
+#include "cli/study_run.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -169,19 +169,16 @@ int run_pareto(const ParetoArgs& a) {
   }
   try {
     const auto start = std::chrono::steady_clock::now();
-    const auto problem = make_curving_problem(s.setup, s.constrained);
-    const MpiProblem spread(*problem, s.setup->threads);  // from here on, leaving releases the other ranks
-    RunDirectory dir(a.out, "pareto", a.resume ? FolderUse::resume : FolderUse::fresh);
-    const auto db = open_evaluations(dir.path(), a.resume, s.identity);
-    resume_on_interrupt(resume_command("pareto", a, dir.path()));
-    CachedProblem cached(spread, db);
+    const StudyRun run(s, "pareto", a);  // from here on, leaving releases the other ranks
+    const RunDirectory& dir = run.dir;
+    const CachedProblem& cached = run.cached;
     const std::vector<double> baseline = cached.fitness(s.setup->space.baseline_unit());
 
     nlohmann::json marked = nlohmann::json::array();
     std::string marked_csv = points_header(s);
     for (const auto& [name, car] : s.marked) {
       Outcome outcome;
-      const std::vector<double> f = problem->vehicle_fitness(car, outcome);
+      const std::vector<double> f = run.problem->vehicle_fitness(car, outcome);
       marked.push_back({{"name", name}, {"objectives", objectives_json(s, f)}, {"details", outcome_text(s, outcome)}});
       marked_csv += point_row(s, name, f);
     }

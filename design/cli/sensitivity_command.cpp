@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/failure.hpp"
-#include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
+#include "cli/study_run.hpp"
 #include "input/study.hpp"
 #include "mpi_evaluation.hpp"
 #include "output/csv_text.hpp"
@@ -66,17 +66,13 @@ int run_sensitivity(const StudyArgs& a) {
     else sobol = saltelli_design(k, o.samples, static_cast<std::uint64_t>(o.seed));
     const std::vector<std::vector<double>>& points = o.method == "morris" ? morris.points : sobol.points;
 
-    const auto problem = make_curving_problem(s.setup, s.constrained);
-    const MpiProblem spread(*problem, s.setup->threads);  // from here on, leaving releases the other ranks
-    RunDirectory dir(a.out, "sensitivity", a.resume ? FolderUse::resume : FolderUse::fresh);
-    const auto db = open_evaluations(dir.path(), a.resume, s.identity);
-    resume_on_interrupt(resume_command("sensitivity", a, dir.path()));
-    CachedProblem cached(spread, db);
-    std::vector<std::string> names;
-    for (const Scenario& sc : s.setup->scenarios) names.push_back(sc.name);
+    const StudyRun run(s, "sensitivity", a);  // from here on, leaving releases the other ranks
+    const RunDirectory& dir = run.dir;
+    const CachedProblem& cached = run.cached;
     EvaluationProgress log(points.size(), std::cerr, isatty(STDERR_FILENO));
     const std::vector<Evaluation> runs = cached.batch_fitness(
-        points, [&](std::size_t, const Evaluation& e) { log.evaluation(e.fitness[0], failure_reason(e.outcome, names)); });
+        points,
+        [&](std::size_t, const Evaluation& e) { log.evaluation(e.fitness[0], failure_reason(e.outcome, run.scenario_names)); });
     log.finish();
 
     const std::vector<Metric> metrics = metrics_of(s, runs.front().outcome);
