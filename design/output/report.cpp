@@ -164,52 +164,89 @@ std::pair<std::string, std::string> rail_names(const CurveEntryCase& c) {
                : std::pair<std::string, std::string>{"left (low) rail", "right (high) rail"};
 }
 
+// A figure's data: the run's distance and the channels its curves read, as a gnuplot
+// datablock with timeseries.csv's digits. gnuplot parses a whole row for every curve, and
+// timeseries.csv has a hundred columns: read by the figures 22 times, it took the default
+// simulate with figures from 0.24 s to 0.37 s.
+class FigureData {
+ public:
+  explicit FigureData(std::string name) : name_("$" + std::move(name)) {}
+  const std::string& name() const { return name_; }
+  // The block's column of channel `channel` (distance is column 1), added on first use.
+  int column(const std::string& channel) {
+    for (std::size_t k = 0; k < channels_.size(); ++k)
+      if (channels_[k]->name == channel) return static_cast<int>(k) + 2;
+    const Channel* c = find_channel(channel);
+    if (!c) throw std::logic_error("no channel " + channel);
+    channels_.push_back(c);
+    return static_cast<int>(channels_.size()) + 1;
+  }
+  std::string block(const SimulationResult& r) const {
+    CsvText csv(name_ + " << EOD\n", r.samples.size() * (channels_.size() + 1) * 14 + 64);
+    for (const Observation& o : r.samples) {
+      csv.fixed(o.distance, 6);
+      for (const Channel* c : channels_) csv.scientific(c->value(o), 6);
+      csv.end_row();
+    }
+    return csv.take() + "EOD\n";
+  }
+
+ private:
+  std::string name_;
+  std::vector<const Channel*> channels_;
+};
+
 // The lead wheelset's irregular rails and cross-level over its flange forces.
-std::string track_response_script(const std::function<int(const std::string&)>& column_of,
-                                  const std::pair<std::string, std::string>& rails) {
-  return fmt::format(
+std::string track_response_script(const SimulationResult& r, const std::pair<std::string, std::string>& rails) {
+  FigureData d("track_response");
+  const int rail_left = d.column("ws1_irregular_rail_left"), rail_right = d.column("ws1_irregular_rail_right");
+  const int cross_level = d.column("ws1_cross_level");
+  const int flange_left = d.column("ws1_flange_force_left"), flange_right = d.column("ws1_flange_force_right");
+  const std::string plots = fmt::format(
       "set terminal pngcairo size 900,800\nset key below\n"
       "set output 'track_response.png.part'\nset multiplot layout 2,1\n"
       "set ylabel 'rails under wheelset 1 (mm)'\n"
-      "plot 'timeseries.csv' every ::1 using 2:(1000*column({})) with lines lw 1.5 title '{}, lateral', "
-      "'' every ::1 using 2:(1000*column({})) with lines lw 1.5 title '{}, lateral', "
-      "'' every ::1 using 2:(1000*column({})) with lines lw 1.5 title 'cross-level'\n"
+      "plot {0} using 1:(1000*column({1})) with lines lw 1.5 title '{2}, lateral', "
+      "'' using 1:(1000*column({3})) with lines lw 1.5 title '{4}, lateral', "
+      "'' using 1:(1000*column({5})) with lines lw 1.5 title 'cross-level'\n"
       "set ylabel 'wheelset 1 lateral normal force (kN)'\n"
-      "plot 'timeseries.csv' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'wheel on the {}', "
-      "'' every ::1 using 2:(column({})/1000) with lines lw 1.5 title 'wheel on the {}'\n"
+      "plot {0} using 1:(column({6})/1000) with lines lw 1.5 title 'wheel on the {2}', "
+      "'' using 1:(column({7})/1000) with lines lw 1.5 title 'wheel on the {4}'\n"
       "unset multiplot\nunset output\n",
-      column_of("ws1_irregular_rail_left"), rails.first, column_of("ws1_irregular_rail_right"), rails.second,
-      column_of("ws1_cross_level"), column_of("ws1_flange_force_left"), rails.first,
-      column_of("ws1_flange_force_right"), rails.second);
+      d.name(), rail_left, rails.first, rail_right, rails.second, cross_level, flange_left, flange_right);
+  return d.block(r) + plots;
 }
 
 }  // namespace
 
 bool write_figures(const RunDirectory& dir, const CurveEntryCase& c, const SimulationResult& r) {
+  // Each figure: a curve a wheelset, of an expression in that wheelset's channels (given
+  // their datablock columns by `column`, which takes the name after "wsK_").
+  using Column = std::function<int(const std::string&)>;
   struct Plot {
     const char* file;
     const char* ylabel;
-    const char* expr;  // gnuplot column expression with %d for the wheelset's first column
+    std::function<std::string(const Column&)> expr;
   };
-  // The 1-based timeseries.csv column of a channel: time and distance come first.
-  auto column_of = [](const std::string& name) {
-    const auto& all = channels();
-    for (std::size_t k = 0; k < all.size(); ++k)
-      if (all[k].name == name) return static_cast<int>(k) + 3;
-    throw std::logic_error("no channel " + name);
+  // The larger of a wheel pair's values.
+  auto larger = [](const Column& column, const char* left, const char* right, const char* scale) {
+    const int l = column(left), r = column(right);  // in this order: the block's columns
+    return fmt::format("(column({0})>column({1})?column({0}):column({1})){2}", l, r, scale);
   };
-  // %d stands for wheelset k's lateral column, the others after it in the channel table's
-  // order: lateral, aoa, flange L, flange R, L/V L, L/V R, wear number, ...
   // The "flange force" is the lateral component of a wheel's normal force toward the track
   // (observation.hpp): the flange's force once on the flange, but on the tread the cone's
   // share N sin(delta), about 1.4 kN on tangent: it is named for what it is.
   const Plot plots[] = {
-      {"lateral_excursion.png", "wheelset lateral excursion (mm)", "(1000*column(%d))"},
-      {"angle_of_attack.png", "angle of attack (mrad)", "(1000*column(%d+1))"},
+      {"lateral_excursion.png", "wheelset lateral excursion (mm)",
+       [](const Column& column) { return fmt::format("(1000*column({}))", column("lateral")); }},
+      {"angle_of_attack.png", "angle of attack (mrad)",
+       [](const Column& column) { return fmt::format("(1000*column({}))", column("aoa")); }},
       {"flange_force.png", "lateral normal force, larger wheel (kN)",
-       "(column(%d+2)>column(%d+3)?column(%d+2):column(%d+3))/1000"},
-      {"l_over_v.png", "wheel L/V, larger wheel", "(column(%d+4)>column(%d+5)?column(%d+4):column(%d+5))"},
-      {"wear_number.png", "wear number (N = J/m)", "(column(%d+6))"},
+       [&](const Column& column) { return larger(column, "flange_force_left", "flange_force_right", "/1000"); }},
+      {"l_over_v.png", "wheel L/V, larger wheel",
+       [&](const Column& column) { return larger(column, "lv_left", "lv_right", ""); }},
+      {"wear_number.png", "wear number (N = J/m)",
+       [](const Column& column) { return fmt::format("(column({}))", column("wear_number")); }},
   };
   // Distance below, time above: at a constant speed one is the other scaled.
   std::string script = fmt::format(
@@ -218,20 +255,21 @@ bool write_figures(const RunDirectory& dir, const CurveEntryCase& c, const Simul
       "set link x2 via x/{0:.17g} inverse x*{0:.17g}\nset x2tics {1:g}\n",
       c.run.speed, nice_step(c.simulation.duration / 6));
   script += distance_marks(c, r);
-  for (const Plot& p : plots) {
-    script += fmt::format("set output '{}.part'\nset ylabel '{}'\nplot ", p.file, p.ylabel);
-    for (int k = 1; k <= kWheelsetCount; ++k) {
-      std::string e = p.expr;
-      const std::string col = std::to_string(column_of("ws" + std::to_string(k) + "_lateral"));
-      for (std::size_t pos; (pos = e.find("%d")) != std::string::npos;) e.replace(pos, 2, col);
-      script += fmt::format("'timeseries.csv' every ::1 using 2:{} with lines lw 1.5 title 'wheelset {}'{}",
-                            e, k, k < kWheelsetCount ? ", " : "\n");
-    }
-    script += "unset output\n";
-  }
   std::vector<std::string> files;
-  for (const Plot& p : plots) files.push_back(p.file);
-  script += track_response_script(column_of, rail_names(c));
+  for (const Plot& p : plots) {
+    const std::string file = p.file;
+    FigureData d(file.substr(0, file.find('.')));
+    std::string curves;
+    for (int k = 1; k <= kWheelsetCount; ++k) {
+      const Column column = [&](const std::string& name) { return d.column("ws" + std::to_string(k) + "_" + name); };
+      curves += fmt::format("{} using 1:{} with lines lw 1.5 title 'wheelset {}'{}", k == 1 ? d.name() : "''",
+                            p.expr(column), k, k < kWheelsetCount ? ", " : "\n");
+    }
+    script += d.block(r) + fmt::format("set output '{}.part'\nset ylabel '{}'\nplot ", file, p.ylabel) + curves +
+              "unset output\n";
+    files.push_back(file);
+  }
+  script += track_response_script(r, rail_names(c));
   files.push_back("track_response.png");
   return dir.draw(script, files);
 }

@@ -16,9 +16,10 @@ std::string timeseries_csv(const SimulationResult& r);
 std::string patches_csv(const SimulationResult& r);
 std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
                          const CurvingSummary& s);
-// Renders the thesis's main plots from timeseries.csv with gnuplot; returns false (and
-// says why on stderr) if gnuplot is missing or fails: figures are a convenience, the data
-// files are the result.
+// Renders the thesis's main plots with gnuplot, each from a datablock in plots.gp of the
+// channels it draws (timeseries.csv's digits: plots.gp redraws them on its own); returns
+// false (and says why on stderr) if gnuplot is missing or fails: figures are a
+// convenience, the data files are the result.
 // Every figure is against the distance the car travelled (time on the top axis), with a
 // dashed line and the section's name where the lead wheelset enters each section of the
 // route, and a red line where a stopped run stopped. Also track_response.png: the lead

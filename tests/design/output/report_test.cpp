@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "support/cases.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -102,6 +106,51 @@ TEST(PatchesCsv, TheRigidTableGivesOnePatchPerWheel) {
       }
   const std::vector<PatchRow> rows = read_patch_rows(patches_csv(r));
   EXPECT_EQ(rows.size(), r.samples.size() * 2 * kWheelsetCount);
+}
+
+// One CSV line's fields.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+  return out;
+}
+
+// The figures draw from datablocks of their own channels in plots.gp, which hold
+// timeseries.csv's very digits (the figures' look is unchanged) and redraw without it.
+TEST(Figures, EachIsDrawnFromADatablockOfTimeseriesDigits) {
+  const CurveEntryCase c = testing::catalog_case("baseline");
+  const SimulationResult r = baseline_run();
+  const testing::TempFolder folder;
+  const RunDirectory dir((folder / "run").string(), "simulate");
+  ASSERT_TRUE(write_figures(dir, c, r));  // gnuplot is a dependency; no timeseries.csv here
+  for (const char* png : {"lateral_excursion.png", "angle_of_attack.png", "flange_force.png", "l_over_v.png",
+                          "wear_number.png", "track_response.png"})
+    EXPECT_GT(std::filesystem::file_size(folder / "run" / png), 1000u) << png;
+
+  std::ifstream script(folder / "run" / "plots.gp");
+  std::string line;
+  while (std::getline(script, line) && line != "$flange_force << EOD") {
+  }
+  ASSERT_EQ(line, "$flange_force << EOD");
+  std::istringstream csv(timeseries_csv(r));
+  std::getline(csv, line);
+  const std::vector<std::string> header = fields(line);
+  auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  std::size_t rows = 0;
+  for (std::string block_line; std::getline(script, block_line) && block_line != "EOD"; ++rows) {
+    ASSERT_TRUE(std::getline(csv, line));
+    const std::vector<std::string> block = fields(block_line), row = fields(line);
+    ASSERT_EQ(block.size(), 1u + 2 * kWheelsetCount) << block_line;
+    EXPECT_EQ(block[0], row[column("distance_m")]);
+    for (int k = 1; k <= kWheelsetCount; ++k) {  // in the order the curves first ask for them
+      EXPECT_EQ(block[2 * k - 1], row[column(fmt::format("ws{}_flange_force_left_N", k))]);
+      EXPECT_EQ(block[2 * k], row[column(fmt::format("ws{}_flange_force_right_N", k))]);
+    }
+  }
+  EXPECT_EQ(rows, r.samples.size());
 }
 
 }  // namespace
