@@ -150,9 +150,10 @@ run:
   # shows the settling in the body of the curve.
   duration: "6 s"
   output_interval: "1 ms"
-  # DECIDED: still Dormand-Prince. BDF agrees with RK4 at 1e-5 s to 0.15 % here (and
-  # stops at every stick/slip), but results/calibration's difference steps were sized
-  # against this integrator's noise; moving the case means re-checking that study.
+  # DECIDED: still Dormand-Prince. BDF at the tolerances below agrees with RK4 at 1e-5 s
+  # to 0.15 % here (and stops at every stick/slip); Dormand-Prince at 1e-6 is closer, and
+  # the thesis studies of this car keep it. A fit by central differences wants tighter
+  # still: results/calibration runs BDF at 1e-7 (its study.yaml says why).
   integrator: adaptive
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
