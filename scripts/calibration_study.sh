@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates results/calibration: synthetic traces of the Coulomb truck's curve entry
 # with 2 % noise, then the fit of its four friction breakouts from 50 % off (study.yaml).
-# Run from the repository root after building (about five minutes).
+# Run from the repository root after building (about two minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${TRUCKOPT_EXE:-./build/bin/truckopt}

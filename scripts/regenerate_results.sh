@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates everything under results/ from the committed YAML, one study script after
-# another (about 20 minutes on two cores, most of it the calibration's coverage runs).
+# another (about 20 minutes on two cores).
 # Run from the repository root after building; TRUCKOPT_EXE overrides the binary.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -37,10 +37,10 @@ vehicle:
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4079.0192211938775 N
-    vertical_breakout: 15473.43592328026 N
-    warp_breakout: 6266.6313617889728 N*m
-    centreplate_breakout: 851.42753115040455 N*m
+    lateral_breakout: 6698.087771403415 N
+    vertical_breakout: 15812.232438635709 N
+    warp_breakout: 6270.4852554705285 N*m
+    centreplate_breakout: 853.82014272874937 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s
@@ -88,13 +88,13 @@ run:
   cant_deficiency: 0 deg
   duration: 6 s
   output_interval: 1 ms
-  integrator: adaptive
+  integrator: bdf
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-4
-  bdf_displacement_tolerance: 3e-6
-  bdf_rate_tolerance: 3e-4
+  bdf_relative_tolerance: 1e-7
+  bdf_displacement_tolerance: 1e-9
+  bdf_rate_tolerance: 1e-7
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on
