@@ -21,12 +21,12 @@ scenarios:
     # scripts/calibration_study.sh), whose fit takes minutes where the elastic contact's
     # takes most of an hour on two cores.
     # DECIDED (issue 19): the fit runs BDF at 1e-7, not the case's Dormand-Prince at 1e-6:
-    # 3.4 times faster, with the same coverage over the eight noise seeds (results/calibration
-    # /README.md). Central differences of 0.1 % divide the integrator's noise by 1e-3: at
-    # BDF's default 3e-4 the fit did not move from its start, and at 1e-6 the unseen F_Y0
-    # came out "determined", its interval far from the truth. The traces stay the case's own
-    # run (Dormand-Prince), so the fit also meets another integrator's error, as a fit to a
-    # test would meet the model's.
+    # five times faster (19 s against 93 s a fit over the eight noise seeds), with the same
+    # coverage (results/calibration/README.md). Central differences of 0.1 % divide the
+    # integrator's noise by 1e-3: at BDF's default 3e-4 the fit did not move from its start,
+    # and at 1e-6 the unseen F_Y0 came out "determined", its interval far from the truth.
+    # The traces stay the case's own run (Dormand-Prince), so the fit also meets another
+    # integrator's error, as a fit to a test would meet the model's.
     set: {contact.model: rigid-table, run.integrator: bdf, run.bdf_relative_tolerance: 1e-7,
           run.bdf_displacement_tolerance: 1e-9, run.bdf_rate_tolerance: 1e-7}
 fit: {loss: huber, loss_scale: 3, max_iterations: 40}
