@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 exe=${TRUCKOPT_EXE:-./build/bin/truckopt}
 out=results/calibration
 . scripts/study_lib.sh
-# The thesis's rigid contact table (results/calibration/study.yaml says why).
-fresh synthetic "$exe" synth design/catalog/coulomb.yaml --set contact.model=rigid-table \
+# The catalog's elastic contact (results/calibration/study.yaml says why).
+fresh synthetic "$exe" synth design/catalog/coulomb.yaml \
   --channels ws1_aoa,ws1_lateral,truck1_warp,truck1_yaw,carbody_roll --noise 0.02 --seed "${SEED:-1}"
 fresh fit "$exe" calibrate "$out/study.yaml"
 
@@ -18,7 +18,7 @@ cov=$(mktemp -d)
 trap 'rm -rf "$cov"' EXIT
 echo "seed,parameter,truth,fitted,lower95,upper95,truth_inside" > "$out/coverage.csv.part"
 run_seed() {
-  "$exe" synth design/catalog/coulomb.yaml --set contact.model=rigid-table --channels ws1_aoa,ws1_lateral,truck1_warp,truck1_yaw,carbody_roll \
+  "$exe" synth design/catalog/coulomb.yaml --channels ws1_aoa,ws1_lateral,truck1_warp,truck1_yaw,carbody_roll \
     --noise 0.02 --seed "$1" --out "$cov/$1/synthetic" > /dev/null
   cp "$out/study.yaml" "$cov/$1/study.yaml"
   "$exe" calibrate "$cov/$1/study.yaml" --out "$cov/$1/fit" --no-figures > /dev/null 2>&1

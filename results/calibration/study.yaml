@@ -16,10 +16,10 @@ parameters:
 scenarios:
   - name: 2.5 degree curve entry at 50 ft/s
     trace: synthetic/traces.csv
-    # DECIDED (issue 17): the calibration is a check of the fit on the model's own traces;
-    # it keeps the thesis's rigid contact table (synthesised the same way, see
-    # scripts/calibration_study.sh), whose fit takes minutes where the elastic contact's
-    # takes most of an hour on two cores.
+    # DECIDED: the calibration is a check of the fit on the model's own traces, on the
+    # catalog's elastic contact (since issue 19: issue 17 had kept the thesis's rigid table,
+    # whose fit took minutes where the elastic contact's took most of an hour; on BDF the
+    # elastic fit takes about 40 s, and a user calibrates on the contact they design with).
     # DECIDED (issue 19): the fit runs BDF at 1e-7, not the case's Dormand-Prince at 1e-6:
     # five times faster (19 s against 93 s a fit over the eight noise seeds), with the same
     # coverage (results/calibration/README.md). Central differences of 0.1 % divide the
@@ -27,7 +27,7 @@ scenarios:
     # and at 1e-6 the unseen F_Y0 came out "determined", its interval far from the truth.
     # The traces stay the case's own run (Dormand-Prince), so the fit also meets another
     # integrator's error, as a fit to a test would meet the model's.
-    set: {contact.model: rigid-table, run.integrator: bdf, run.bdf_relative_tolerance: 1e-7,
-          run.bdf_displacement_tolerance: 1e-9, run.bdf_rate_tolerance: 1e-7}
+    set: {run.integrator: bdf, run.bdf_relative_tolerance: 1e-7, run.bdf_displacement_tolerance: 1e-9,
+          run.bdf_rate_tolerance: 1e-7}
 fit: {loss: huber, loss_scale: 3, max_iterations: 40}
 threads: 1
