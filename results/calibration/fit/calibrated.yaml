@@ -37,10 +37,10 @@ vehicle:
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 6698.087771403415 N
-    vertical_breakout: 15812.232438635709 N
-    warp_breakout: 6270.4852554705285 N*m
-    centreplate_breakout: 853.82014272874937 N*m
+    lateral_breakout: 4079.0192211938775 N
+    vertical_breakout: 16620.862269549714 N
+    warp_breakout: 6257.064003261391 N*m
+    centreplate_breakout: 856.1233562953131 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s
@@ -61,7 +61,7 @@ vehicle:
     rail_lateral_damping: 16000.0 lbf*s/ft
 contact:
   type: new_freight_wheel
-  model: rigid-table
+  model: elastic
   youngs_modulus: 210e9 Pa
   poisson_ratio: 0.28
   wheel_radius: 18 in

@@ -1,5 +1,5 @@
 # Every parameter of this run, in SI units; this file can be run again.
-name: baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2) (with contact.model=rigid-table)
+name: baseline 2.5 degree curve entry, Coulomb friction secondary (thesis Table 2)
 vehicle:
   wheelset:
     mass: 1117.892965
@@ -68,7 +68,7 @@ vehicle:
     creep_convention: thesis
 contact:
   type: new_freight_wheel
-  model: rigid-table
+  model: elastic
   youngs_modulus: 2.1e+11
   poisson_ratio: 0.28
   patch_fade_depth: 2e-06
