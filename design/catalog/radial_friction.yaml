@@ -198,11 +198,14 @@ run:
   absolute_tolerance: 1e-9
   max_step: "10 ms"
   # The stiff integrator; see model/README.md, "Integrators". DECIDED: tighter than the
-  # baseline's: at 3e-4 this case's small peak angles of attack were up to 4.6 % off RK4
-  # at 1e-5 s; at 3e-5 within 0.62 % (bench/integrator_accuracy --case).
-  bdf_relative_tolerance: 3e-5
-  bdf_displacement_tolerance: 3e-7   # m or rad
-  bdf_rate_tolerance: 3e-5           # m/s or rad/s
+  # radial case's 3e-5. With friction elements that stick and slip, the integrator's noise
+  # reaches the optimiser's objective: at 3e-5 the 2.5 degree curve's wear work moved by
+  # up to 0.9 % for a change of 1e-8 in one breakout, and sat 0.26 % below the converged
+  # value; at 1e-6 it moves by 0.01 % and sits within 0.01 %, for 1.4 times the time
+  # (bench/README.md, fifth pass).
+  bdf_relative_tolerance: 1e-6
+  bdf_displacement_tolerance: 1e-8   # m or rad
+  bdf_rate_tolerance: 1e-6           # m/s or rad/s
   bdf_max_step: "50 ms"
   bdf_max_order: 2
   bdf_events: "on"                   # restart at flange onsets and track section boundaries
