@@ -104,7 +104,7 @@ std::string combined(const CurvingProblemSetup& setup) {
 // A curving axis says what its number is: each scenario's metric divided by the base
 // design's, combined over the scenarios, so the base design scores the sum of the weights
 // (2 for two scenarios summed), not 1.
-std::string plot_script(const Study& s, const std::vector<double>& baseline) {
+std::string plot_script(const Study& s, const std::vector<double>& baseline, const std::string& named_labels) {
   const auto& o = s.setup->objectives;
   auto label = [&](std::size_t k) {
     const TradeoffObjective t = o[k];
@@ -134,15 +134,9 @@ plot 'front.csv' every ::1 using {3}:{4} with points pt 7 ps 0.8 title 'non-domi
      '' every ::1 using 2:3:1 with labels center offset 0,1.1 notitle
 set title 'the front'
 set offsets graph 0.08, graph 0.08, graph 0.1, graph 0.05
-# A named design's label runs inward from the front's ends, so the end ones stay inside.
-stats 'front.csv' every ::1 using {3} nooutput name 'X'
-if (!exists("X_max")) {{ X_min = 0; X_max = 0 }}
-third = (X_max - X_min) / 3.0
-plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
-     'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes', \
-     '' every ::1 using 2:($2 < X_min + third ? $3 : NaN):1 with labels left offset -1,1.5 notitle, \
-     '' every ::1 using 2:($2 >= X_min + third && $2 <= X_max - third ? $3 : NaN):1 with labels offset 0,1.5 notitle, \
-     '' every ::1 using 2:($2 > X_max - third ? $3 : NaN):1 with labels right offset 1,1.5 notitle
+{5}plot 'front.csv' every ::1 using {3}:{4} with linespoints pt 7 ps 0.8 lw 1 title 'non-dominated designs', \
+     'named.csv' every ::1 using 2:3 with points pt 6 ps 2.5 lw 2 lc rgb 'black' title 'knee and extremes'
+unset label
 unset multiplot
 unset output
 set terminal pngcairo size 900,540 noenhanced
@@ -154,7 +148,32 @@ unset key
 plot 'generations.csv' every ::1 using 1:3 with linespoints pt 7 ps 0.6 lw 2
 unset output
 )",
-                     s.name, label(0), label(1), cx, cy);
+                     s.name, label(0), label(1), cx, cy, named_labels);
+}
+
+// The named designs' labels on the front alone, each running inward from the front's ends
+// (left-aligned in the first third of its first objective's span, right-aligned in the
+// last) so that the end ones stay inside the panel. They are set as labels, not plotted
+// from named.csv by thirds: gnuplot 5.4 crashes on a `with labels` plot none of whose
+// points is defined, as two of the thirds were on a front of one design.
+std::string named_labels(const Study& s, const ParetoFront& front,
+                         const std::vector<std::pair<std::string, std::size_t>>& named) {
+  const TradeoffObjective ox = s.setup->objectives[0], oy = s.setup->objectives[1];
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const std::vector<double>& f : front.f) {
+    lo = std::min(lo, reported(ox, f[0]));
+    hi = std::max(hi, reported(ox, f[0]));
+  }
+  const double third = (hi - lo) / 3.0;
+  std::string out;
+  for (const auto& [name, i] : named) {
+    const double x = reported(ox, front.f[i][0]), y = reported(oy, front.f[i][1]);
+    const char* place = x < lo + third ? "left offset -1,1.5" : x > hi - third ? "right offset 1,1.5" : "center offset 0,1.5";
+    std::string text;
+    for (char c : name) text += c == '"' ? std::string("\\\"") : std::string(1, c);
+    out += fmt::format("set label \"{}\" at first {:.10g}, first {:.10g} {}\n", text, x, y, place);
+  }
+  return out;
 }
 
 }  // namespace
@@ -246,7 +265,8 @@ int run_pareto(const ParetoArgs& a) {
     dir.write("baseline.csv", points_header(s) + point_row(s, "base design", baseline));
     dir.write("marked.csv", marked_csv);
     dir.write("summary.json", j.dump(2) + "\n");
-    if (!a.no_figures) dir.draw(plot_script(s, baseline), {"front.png", "hypervolume.png"});
+    if (!a.no_figures)
+      dir.draw(plot_script(s, baseline, named_labels(s, front, named_points)), {"front.png", "hypervolume.png"});
     write_html_report(dir.path());
     std::cout << fmt::format("{}: {} non-dominated designs, hypervolume {:.6g} ({} evaluations computed, {} reused, "
                              "{} rank(s)); results in {}\n",

@@ -65,6 +65,15 @@ TEST(ParetoCommand, FrontKneeAndResume) {
   const nlohmann::json r = read_json(dir / "run" / "summary.json");
   EXPECT_EQ(r["evaluations"]["computed"].get<int>(), 0);
   EXPECT_EQ(read_text(dir / "run" / "front.csv"), front);
+
+  // With figures: each named design is a label of its own (a front of one design, whose
+  // labels were once plotted from named.csv by thirds, crashed gnuplot 5.4).
+  a.no_figures = false;
+  ASSERT_EQ(run_pareto(a), 0);
+  for (const char* f : {"front.png", "hypervolume.png"}) EXPECT_TRUE(fs::exists(dir / "run" / f)) << f;
+  const std::string script = read_text(dir / "run" / "plots.gp");
+  EXPECT_NE(script.find("set label \"knee"), std::string::npos) << script;
+  EXPECT_EQ(script.find("with labels left"), std::string::npos) << script;
 }
 
 TEST(ParetoCommand, RefusesBadStudiesWithExitCode2) {
