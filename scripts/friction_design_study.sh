@@ -4,7 +4,7 @@
 # stiffnesses and its four friction breakouts on three curves (optimize.yaml), the
 # front of critical speed against wear work over the same space (pareto.yaml), and each
 # breakout halved and doubled at the optimum, one at a time (sensitivity.csv: which
-# breakouts matter). Run from the repository root after building (about four minutes on
+# breakouts matter). Run from the repository root after building (about a minute on
 # two cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."

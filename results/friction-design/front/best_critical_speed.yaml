@@ -25,23 +25,23 @@ vehicle:
     half_truck_spacing: 18.6 ft
     torsional_stiffness: 3e7 N*m/rad
   primary:
-    longitudinal_stiffness: 1461217.9906439697 N/m
+    longitudinal_stiffness: 1464490.8469841802 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 431701053.54364908 N/m
+    lateral_stiffness: 281554153.74317485 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 107079749.84655635 N/m
-    bending_stiffness: 16806.358130320172 N*m
+    shear_stiffness: 117296589.40788139 N/m
+    bending_stiffness: 14391.559198974273 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4554.6749061126775 N
-    vertical_breakout: 4177.3741190780675 N
-    warp_breakout: 7920.4347458681859 N*m
-    centreplate_breakout: 570.06219676455146 N*m
+    lateral_breakout: 9076.1532370773675 N
+    vertical_breakout: 4927.4305974122526 N
+    warp_breakout: 4638.1209093322068 N*m
+    centreplate_breakout: 357.64487573144083 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s
@@ -103,9 +103,9 @@ run:
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-5
-  bdf_displacement_tolerance: 3e-7
-  bdf_rate_tolerance: 3e-5
+  bdf_relative_tolerance: 1e-6
+  bdf_displacement_tolerance: 1e-8
+  bdf_rate_tolerance: 1e-6
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on

@@ -27,21 +27,21 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 5507356.0792462807 N/m
+    lateral_stiffness: 2342210.6644950011 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 104876244.34198841 N/m
-    bending_stiffness: 128846.22621861333 N*m
+    shear_stiffness: 59255955.196472615 N/m
+    bending_stiffness: 90286.277429150548 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 63680.425746650137 N
+    lateral_breakout: 12933.153623574202 N
     vertical_breakout: 3892.1939133529372 N
-    warp_breakout: 2478.2528696446866 N*m
-    centreplate_breakout: 361.56427999560782 N*m
+    warp_breakout: 25418.874895317094 N*m
+    centreplate_breakout: 2148.7121962594683 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s
@@ -103,9 +103,9 @@ run:
   relative_tolerance: 1e-6
   absolute_tolerance: 1e-9
   max_step: 10 ms
-  bdf_relative_tolerance: 3e-5
-  bdf_displacement_tolerance: 3e-7
-  bdf_rate_tolerance: 3e-5
+  bdf_relative_tolerance: 1e-6
+  bdf_displacement_tolerance: 1e-8
+  bdf_rate_tolerance: 1e-6
   bdf_max_step: 50 ms
   bdf_max_order: 2
   bdf_events: on
