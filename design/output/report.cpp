@@ -166,8 +166,8 @@ std::pair<std::string, std::string> rail_names(const CurveEntryCase& c) {
 
 // A figure's data: the run's distance and the channels its curves read, as a gnuplot
 // datablock with timeseries.csv's digits. gnuplot parses a whole row for every curve, and
-// timeseries.csv has a hundred columns: read by the figures 22 times, it took the default
-// simulate with figures from 0.24 s to 0.37 s.
+// timeseries.csv has a hundred columns: when the figures' 22 curves read it, the default
+// simulate with figures took 0.37 s; from these blocks it takes 0.25 s.
 class FigureData {
  public:
   explicit FigureData(std::string name) : name_("$" + std::move(name)) {}
