@@ -18,3 +18,8 @@ target_link_libraries(truckopt_integrator_accuracy PRIVATE truckopt_design)
 # output grid (issue 19's 0.1 %), with the time each takes.
 add_executable(truckopt_metrics_accuracy metrics_accuracy.cpp)
 target_link_libraries(truckopt_metrics_accuracy PRIVATE truckopt_design)
+
+# Not a Google Benchmark: every catalog car's step-observed curve entry on two curves, its
+# time, right-hand sides and metrics, for comparing two builds case by case.
+add_executable(truckopt_catalog_curve_entries catalog_curve_entries.cpp)
+target_link_libraries(truckopt_catalog_curve_entries PRIVATE truckopt_design)

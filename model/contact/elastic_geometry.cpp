@@ -203,8 +203,7 @@ void WheelRailSide::fade_in(double shift, double c, double s, WheelPatches& P) c
   for (int i = 0; i < P.count; ++i) P.patch[i].hertz_stiffness *= w[i];
 }
 
-bool WheelRailSide::describe(double shift, double roll, double y_w, PatchGeometry& p) const {
-  const double c = std::cos(roll), s = std::sin(roll);
+bool WheelRailSide::describe(double shift, double roll, double c, double s, double y_w, PatchGeometry& p) const {
   if (!wheel_.contains(y_w)) return false;
   const CurvePoint w = wheel_.at(y_w);
   const double y = shift + y_w * c + w.z * s;
@@ -278,7 +277,7 @@ std::vector<PatchGeometry> WheelRailSide::scan(double shift, double roll) const 
     double y_w = lo + h * i;
     if (refine(shift, c, s, lo + h * (i - 1), lo + h * (i + 1), y_w) != Refined::minimum) continue;
     PatchGeometry p;
-    if (describe(shift, roll, y_w, p)) out.push_back(p);
+    if (describe(shift, roll, c, s, y_w, p)) out.push_back(p);
   }
   return out;
 }
@@ -325,7 +324,7 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
     paths.hi[paths.count++] = std::max(start, y_w) + kPathMargin;
     if (refined == Refined::followed || has_patch_at(out, y_w)) continue;
     PatchGeometry p;
-    if (describe(shift, roll, y_w, p)) keep_lowest(out, p);
+    if (describe(shift, roll, c, s, y_w, p)) keep_lowest(out, p);
   }
   // A loadable seed lost (conformal worn contact moves its minimum several millimetres with
   // a few mrad of roll; a minimum can vanish): the lowest minimum near it, if not found yet.
@@ -334,7 +333,7 @@ PatchSearch WheelRailSide::find(double shift, double roll, WheelPatches& out) co
     if (!search_near(shift, roll, 25e-3, y_w)) continue;
     if (has_patch_at(out, y_w)) continue;
     PatchGeometry p;
-    if (describe(shift, roll, y_w, p)) keep_lowest(out, p);
+    if (describe(shift, roll, c, s, y_w, p)) keep_lowest(out, p);
   }
   std::sort(out.patch.begin(), out.patch.begin() + out.count,
             [](const PatchGeometry& a, const PatchGeometry& b) { return a.wheel_y < b.wheel_y; });

@@ -163,8 +163,9 @@ class WheelRailSide {
   // Where Newton fails (conformal worn contact moves its minimum several millimetres with
   // a few mrad of roll): the lowest local minimum of the sampled gap within `reach` of y_w.
   bool search_near(double shift, double roll, double reach, double& y_w) const;
-  // The patch at a refined minimum y_w; false when its point is off either profile's data.
-  bool describe(double shift, double roll, double y_w, PatchGeometry& p) const;
+  // The patch at a refined minimum y_w (c, s: the roll's cosine and sine); false when its
+  // point is off either profile's data.
+  bool describe(double shift, double roll, double c, double s, double y_w, PatchGeometry& p) const;
 
   ElasticContactOptions options_;
   UniformCurve wheel_, rail_;

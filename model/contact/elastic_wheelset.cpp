@@ -197,7 +197,9 @@ TrackForces to_track(const CreepForce& f, double N, double c, double s, double s
 
 // The forces at unknowns u = (axle height change, roll change, lateral acceleration), the
 // residuals of the vertical, roll and lateral equations and their Jacobian (exact: every
-// force depends on u through the patches' penetrations alone).
+// force depends on u through the patches' penetrations alone). Newton's iterations need
+// only r and J; `out`, the wheels' and patches' forces, is written (kReport) once, at the
+// solution: the same arithmetic, so the same bits.
 struct Evaluation {
   const ElasticWheelsetGeometry& g;
   const WheelsetMotion& m;
@@ -205,6 +207,7 @@ struct Evaluation {
   const ElasticWheelRailParams& p;
   PatchMotion motion[2][kMaxPatchesPerWheel];
 
+  template <bool kReport>
   void residual(const double u[3], WheelsetContact& out, double r[3], double J[3][3]) const {
     double Fy = 0.0, Fz = 0.0, Mx = 0.0, Mz = 0.0, My = 0.0;
     for (int i = 0; i < 3; ++i) J[i][0] = J[i][1] = J[i][2] = 0.0;
@@ -213,13 +216,14 @@ struct Evaluation {
       const WheelPatches& P = w == 0 ? g.left : g.right;
       const double side = w == 0 ? 1.0 : -1.0;
       WheelForces& F = w == 0 ? out.left : out.right;
-      F = WheelForces{};
-      F.patch_count = P.count;
+      if constexpr (kReport) {
+        F = WheelForces{};
+        F.patch_count = P.count;
+      }
       double most_load = -1.0, flange_most = -1e9;
       for (int k = 0; k < P.count; ++k) {
         const PatchGeometry& q = P.patch[k];
         const PatchMotion& pm = motion[w][k];
-        PatchForces& out_k = F.patches[k];
         const double pen = -(g.axle_height + u[0] + q.gap + side * q.gap_roll * u[1]);
         double N = 0.0, n = 0.0;
         PatchCreep creep{};
@@ -242,13 +246,15 @@ struct Evaluation {
             J[i][1] -= dr[i] * side * q.gap_roll;
           }
         }
-        const CreepForce& f = creep.f;
         const double y = pm.lateral, z = q.height;
         Fy += t.fy + t.ny;
         Fz += t.fz + t.nz;
         Mx += y * (t.fz + t.nz) - z * (t.fy + t.ny) + t.mx;
+        if constexpr (!kReport) continue;
+        const CreepForce& f = creep.f;
         Mz += -y * t.fx - y * psi * (t.fy + t.ny) + t.mz;
         My += -q.rolling_radius * t.fx + t.my;
+        PatchForces& out_k = F.patches[k];
         F.normal += N;
         F.fx += t.fx; F.fy += t.fy; F.fz += t.fz;
         F.mx += t.mx; F.my += t.my; F.mz += t.mz;
@@ -274,15 +280,18 @@ struct Evaluation {
         }
         if (N > 0.0 && q.angle > flange_most) flange_most = q.angle;
       }
-      F.contact_angle_track = flange_most > -1e9 ? flange_most : (P.count ? P.patch[0].angle : 0.0);
+      if constexpr (kReport)
+        F.contact_angle_track = flange_most > -1e9 ? flange_most : (P.count ? P.patch[0].angle : 0.0);
     }
     // The roll, like the height, is quasi-static: no I_WX phi_ddot (elastic_wheelset.hpp).
     r[0] = Fz - loads.vertical_load;
     r[1] = Mx - loads.roll_moment;
     r[2] = (loads.lateral_force + Fy) / loads.mass - u[2];
     J[2][2] = -1.0;
-    out.yaw_moment = Mz;
-    out.spin_moment = My;
+    if constexpr (kReport) {
+      out.yaw_moment = Mz;
+      out.spin_moment = My;
+    }
   }
 };
 
@@ -326,10 +335,7 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
     }
   }
 
-  // Two solutions, swapped by pointer: the current one and a trial.
-  WheelsetContact first, second;
-  WheelsetContact* now = &first;
-  WheelsetContact* trial_forces = &second;
+  WheelsetContact out;
   const double scale_n = std::max(loads.vertical_load, 1.0);
   const double lever = std::max(g.left.count ? g.left.patch[0].lateral : 0.75, 0.1);
   const double scale_a = scale_n / loads.mass;
@@ -346,7 +352,7 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
   bool converged = false;
   int iterations = 0;
   double r[3];
-  ev.residual(u, *now, r, J);
+  ev.residual<false>(u, out, r, J);
   for (int it = 1; it <= kMaxIterations; ++it) {
     iterations = it;
     const double size = size_of(r);
@@ -358,21 +364,20 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
     newton_step3(J, r, du);
     // Backtracking: a full step can unload a wheel's only patch (its force is flat at zero
     // there, and the Jacobian singular); halve it until the residual falls. The accepted
-    // trial's forces, residual and Jacobian are the next iteration's.
+    // trial's residual and Jacobian are the next iteration's.
     double t = 1.0;
     for (int half = 0; half < 12; ++half, t *= 0.5) {
       const double trial[3] = {u[0] + t * du[0], u[1] + t * du[1], u[2] + t * du[2]};
       double rt[3];
-      ev.residual(trial, *trial_forces, rt, Jt);
+      ev.residual<false>(trial, out, rt, Jt);
       if (size_of(rt) < size || half == 11) {
         for (int i = 0; i < 3; ++i) u[i] = trial[i], r[i] = rt[i];
         std::copy(&Jt[0][0], &Jt[0][0] + 9, &J[0][0]);
-        std::swap(now, trial_forces);
         break;
       }
     }
   }
-  WheelsetContact& out = *now;
+  ev.residual<true>(u, out, r, J);
   out.iterations = iterations;
   out.converged = converged;
   std::copy(&J[0][0], &J[0][0] + 9, &out.jacobian[0][0]);
