@@ -227,6 +227,9 @@ bool WheelRailSide::describe(double shift, double roll, double c, double s, doub
     p.per_shift = r.d2z * dy / g_yy;
     p.per_roll = -((c + w.dz * s) - r.d2z * dy_roll * dy - r.dz * (-s + w.dz * c)) / g_yy;
   }
+  p.rail_y_per_roll = dy * p.per_roll + dy_roll;
+  p.height_per_roll = (s - w.dz * c) * p.per_roll + p.lateral;
+  p.radius_per_roll = w.dz * p.per_roll;
   // Principal relative curvatures: along the rolling direction the wheel's normal
   // curvature cos(delta)/R (Meusnier) against the straight rail; across it the convexity of
   // both profiles (the wheel's R'' > 0 in a throat is concave).

@@ -49,6 +49,10 @@ struct PatchGeometry {
   double wheel_angle = 0.0;     // the same in the wheelset frame (angle - phi), rad
   double per_shift = 0.0;       // d wheel_y / d shift of this minimum, -
   double per_roll = 0.0;        // d wheel_y / d phi, m/rad (how far it moves with the roll)
+  // And, following the minimum as the roll changes at this shift: d rail_y / d phi (that
+  // of lateral too), d height / d phi, d rolling_radius / d phi, to carry the patch to a
+  // nearby roll to first order (elastic_wheelset.cpp, move_to_roll).
+  double rail_y_per_roll = 0.0, height_per_roll = 0.0, radius_per_roll = 0.0;
   HertzShape hertz;             // semi-axes and compliance per unit load
   double hertz_stiffness = 0.0; // N = hertz_stiffness * (normal approach)^(3/2), times the
                                 // fade-in weight (find only) when a neighbour's overlap

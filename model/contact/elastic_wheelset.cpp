@@ -9,6 +9,9 @@
 namespace truckopt {
 namespace {
 
+// cos(angle) of a patch's contact plane from its slope, tan(angle): no libm call.
+double plane_cosine(const PatchGeometry& q) { return 1.0 / std::sqrt(1.0 + q.rail_slope * q.rail_slope); }
+
 // A wheel's patches as the wheelset sees them (+1 for the left wheel, -1 for the right,
 // whose patches are held mirrored), with what the axle height's iteration needs of each:
 // the vertical force per vertical penetration^(3/2) (N = C (p cos gamma)^(3/2) acts along
@@ -21,7 +24,7 @@ struct Wheel {
   double alone[kMaxPatchesPerWheel] = {};
   Wheel(const WheelPatches& P, double side_, double load) : patches(P), side(side_) {
     for (int k = 0; k < P.count; ++k) {
-      const double c = std::cos(P.patch[k].angle);
+      const double c = plane_cosine(P.patch[k]);
       vertical[k] = P.patch[k].hertz_stiffness * c * c * std::sqrt(c);
       // A patch faded out to weight 0 (elastic_geometry.cpp) cannot carry the load alone.
       alone[k] = vertical[k] > 0.0 ? std::cbrt((load / vertical[k]) * (load / vertical[k]))
@@ -94,10 +97,24 @@ bool reference_roll(const WheelPatches& left, const WheelPatches& right, double 
   return false;
 }
 
-void move_to_roll(WheelPatches& P, double side, double droll) {
+// The patches found at one roll carried along their minima to the roll droll away (a
+// roll of -droll in the right wheel's mirrored frame): their points, radii and offsets to
+// first order, their gaps at the partial rate gap_roll (the gap is stationary in the wheel
+// point). Their plane angles, Hertz shapes and Kalker coefficients stay as found (over a
+// micrometre the angle turns by at most 1e-4 rad, on a 13 mm gauge corner), so the
+// equilibrium solved with them is the one handed on. `points` false: the points stay.
+void move_to_roll(WheelPatches& P, double side, double droll, bool points) {
+  const double d = side * droll;
   for (int k = 0; k < P.count; ++k) {
-    P.patch[k].gap += side * P.patch[k].gap_roll * droll;
-    P.patch[k].wheel_angle -= side * droll;
+    PatchGeometry& q = P.patch[k];
+    q.gap += q.gap_roll * d;
+    q.wheel_angle -= d;
+    if (!points) continue;
+    q.wheel_y += q.per_roll * d;
+    q.rail_y += q.rail_y_per_roll * d;
+    q.lateral += q.rail_y_per_roll * d;
+    q.height += q.height_per_roll * d;
+    q.rolling_radius += q.radius_per_roll * d;
   }
 }
 
@@ -105,26 +122,32 @@ void move_to_roll(WheelPatches& P, double side, double droll) {
 
 PatchSearch elastic_reference(const WheelRailSide& side, double shift_left, double shift_right,
                               double wheel_load, double roll_guess, ElasticWheelsetGeometry& out) {
-  // The patches are searched at a roll and serve, moved to first order, at the reference
-  // roll droll away: their gaps (what loads them) to second order, their points off by
-  // per_roll * droll. They are searched again at the new roll until droll is below
-  // kSettled on a first search (most treads, where the rigid table's guess is the elastic
-  // roll to 1e-9) or kResearched after one (on a flange the points move 1-5 m/rad: at most
-  // 5e-6 m, and the contact angle 1e-4 rad). The passes are bounded; a last search serves
-  // at the roll it gives.
-  constexpr double kSettled = 1e-8, kResearched = 1e-6;  // rad
-  constexpr int kPasses = 4;
+  // The patches are searched at a roll and carried along their minima to the reference
+  // roll droll away (move_to_roll). They serve while none is carried farther than
+  // kCarried, and are searched again at the roll reached beyond it: on a tread (0.7 m/rad)
+  // up to 1.4e-6 rad of roll, on a flange (1-5 m/rad) 2e-7 to 1e-6 rad. Next to a
+  // minimum's birth or end its rate grows without bound and first order fails: there the
+  // searches are bounded, and the last one's patches serve where they were found, only
+  // their gaps moved (a few micrometres off, as the rolls of successive searches converge).
+  constexpr double kCarried = 1e-6;  // m
+  constexpr int kSearches = 4;
+  auto fastest = [](const WheelPatches& P) {  // m/rad
+    double v = 0.0;
+    for (int k = 0; k < P.count; ++k) v = std::max(v, std::abs(P.patch[k].per_roll));
+    return v;
+  };
   double roll = roll_guess;
-  for (int pass = 0; pass < kPasses; ++pass) {
+  for (int search = 0; search < kSearches; ++search) {
     if (side.find(shift_left, roll, out.left) != PatchSearch::ok ||
         side.find(-shift_right, -roll, out.right) != PatchSearch::ok)
       return PatchSearch::off_profile;
     double droll = 0.0;
     WheelHeight hl, hr;
     if (!reference_roll(out.left, out.right, wheel_load, droll, hl, hr)) return PatchSearch::off_profile;
-    if (std::abs(droll) < (pass == 0 ? kSettled : kResearched) || pass == kPasses - 1) {
-      move_to_roll(out.left, +1.0, droll);
-      move_to_roll(out.right, -1.0, droll);
+    const bool carry = std::abs(droll) * std::max(fastest(out.left), fastest(out.right)) < kCarried;
+    if (carry || search + 1 == kSearches) {
+      move_to_roll(out.left, +1.0, droll, carry);
+      move_to_roll(out.right, -1.0, droll, carry);
       out.roll = roll + droll;
       out.axle_height = hl.height;
       // d phi / dy_W from F(phi, y_W) = 0: -(dF/dy) / (dF/dphi).
@@ -315,8 +338,8 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
       PatchMotion& pm = ev.motion[w][k];
       const double y = side * q.lateral, r = q.rolling_radius, d = q.wheel_angle;
       pm.lateral = y;
-      pm.c = std::cos(q.angle);
-      pm.s = std::sin(q.angle);
+      pm.c = plane_cosine(q);
+      pm.s = q.rail_slope * pm.c;
       pm.normal_constant = q.hertz_stiffness * pm.c * std::sqrt(pm.c);
       pm.cube_root = std::cbrt(pm.normal_constant);
       // Kalker's coefficients at unit n: the semi-axes' constants (a = rolling_axis n).

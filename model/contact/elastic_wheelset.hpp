@@ -9,9 +9,10 @@
 //
 //  1. the reference (phase 2 of the derivative): the roll phi_ref and axle height at which
 //     each wheel carries the static wheel load, with its slope d phi / dy_W (implicit
-//     differentiation), the patches searched again at the roll found until it moves less
-//     than 1e-6 rad (1e-8 on the first search), so that the result does not depend on
-//     where the search started. This is the roll the suspension sees; in the limit of stiff contact
+//     differentiation), the patches carried along their minima to that roll to first
+//     order, and searched again at it where that would carry one farther than 1 um, so
+//     that the result does not depend on where the search started (to 2e-8 m of contact
+//     point). This is the roll the suspension sees; in the limit of stiff contact
 //     it is the rigid contact's roll, and the load transfer of the dynamic stage changes it
 //     only by the difference of the two wheels' Hertzian approaches over the track gauge
 //     (about 1e-5 rad);

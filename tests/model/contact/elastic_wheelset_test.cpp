@@ -27,7 +27,7 @@ const PatchGeometry& flange_most(const WheelPatches& w) {
 
 TEST(ElasticReference, IsTheSameFromAnyRollGuessOnTreadAndFlange) {
   const auto side = testing::new_freight_wheel_elastic();
-  double worst_roll = 0.0, worst_height = 0.0, worst_point = 0.0;
+  double worst_roll = 0.0, worst_height = 0.0, worst_point = 0.0, worst_point_at_fold = 0.0;
   // To 8 mm: tread, two-point and flange contact up to 60 degrees. Beyond, on the 75 degree
   // flank, the static reference folds (several rolls carry the load: the flange climbs) and
   // which one a search finds depends on where it starts.
@@ -41,17 +41,22 @@ TEST(ElasticReference, IsTheSameFromAnyRollGuessOnTreadAndFlange) {
       worst_roll = std::max(worst_roll, std::abs(g->roll - level.roll));
       worst_height = std::max(worst_height, std::abs(g->axle_height - level.axle_height));
       ASSERT_EQ(g->left.count, level.left.count) << Y;
-      worst_point = std::max(worst_point, std::abs(flange_most(g->left).wheel_y - flange_most(level.left).wheel_y));
+      const double point = std::abs(flange_most(g->left).wheel_y - flange_most(level.left).wheel_y);
+      (i < 32 ? worst_point : worst_point_at_fold) = std::max(i < 32 ? worst_point : worst_point_at_fold, point);
     }
   }
   std::printf("reference from three roll guesses, 0-8 mm: roll within %.3g rad, axle height within %.3g m, "
-              "flange-most contact point within %.3g m\n", worst_roll, worst_height, worst_point);
-  // Bounds of the last search's first-order move: droll below 1e-6 rad after a search again,
-  // points moving up to 5 m/rad on the flange (found 1e-8 rad of roll to 7.75 mm, 3.5e-7 at
-  // 8 mm by the fold; the patches once taken at the search's roll were up to 1.5e-4 m off).
+              "flange-most contact point within %.3g m to 7.75 mm, %.3g m at 8 mm\n",
+              worst_roll, worst_height, worst_point, worst_point_at_fold);
+  // The rolls differ by what the last search leaves (below its kCarried / rate), and the
+  // patches are carried along their minima to first order: the points agree to 2e-8 m to
+  // 7.75 mm (1e-6 when they stayed where found, up to 1.5e-4 when taken at the search's
+  // roll). At 8 mm, by the fold, the minimum is near its end and the last search's points
+  // serve where they were found: 2e-6 m.
   EXPECT_LT(worst_roll, 1e-6);
   EXPECT_LT(worst_height, 1e-6);
-  EXPECT_LT(worst_point, 1e-5);
+  EXPECT_LT(worst_point, 1e-7);
+  EXPECT_LT(worst_point_at_fold, 1e-5);
 }
 
 // A lead wheelset on its flange in a curve: yawed, sliding outward, the vehicle pushing it.
