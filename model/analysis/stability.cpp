@@ -259,14 +259,26 @@ struct LeastStable {
   Eigen::VectorXcd right, left;
   bool accurate = false;
 };
-std::optional<LeastStable> least_stable_pair(const Eigen::MatrixXd& A) {
+// A's least stable kept eigenvalue, from the eigenvalues alone; empty if A has no modes.
+std::optional<std::complex<double>> least_stable_value(const Eigen::MatrixXd& A) {
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
   const int top = least_stable(es.eigenvalues());
   if (top < 0) return std::nullopt;
+  return es.eigenvalues()[top];
+}
+
+// The pair of A's least stable eigenvalue `value` (from least_stable_value).
+LeastStable least_stable_pair(const Eigen::MatrixXd& A, std::complex<double> value) {
   const int n = static_cast<int>(A.rows());
-  LeastStable p{es.eigenvalues()[top], 0.0, Eigen::VectorXcd::Ones(n), Eigen::VectorXcd::Ones(n)};
+  LeastStable p{value, 0.0, Eigen::VectorXcd::Ones(n), Eigen::VectorXcd::Ones(n)};
   p.accurate = eigenpair_near(A, p.value * (1.0 + 1e-10) + 1e-12, p.refined, p.right, p.left);
   return p;
+}
+
+std::optional<LeastStable> least_stable_pair(const Eigen::MatrixXd& A) {
+  const std::optional<std::complex<double>> value = least_stable_value(A);
+  if (!value) return std::nullopt;
+  return least_stable_pair(A, *value);
 }
 
 }  // namespace
@@ -310,9 +322,8 @@ SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params
 }
 
 double least_stable_real_part(const Eigen::MatrixXd& A) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A, /*computeEigenvectors=*/false);
-  const int top = least_stable(es.eigenvalues());
-  return top < 0 ? -std::numeric_limits<double>::infinity() : es.eigenvalues()[top].real();
+  const std::optional<std::complex<double>> value = least_stable_value(A);
+  return value ? value->real() : -std::numeric_limits<double>::infinity();
 }
 
 namespace {
@@ -323,14 +334,15 @@ struct HopfPoint {
   Eigen::VectorXcd shape;
 };
 
-// Where the mode least stable at `hi` crosses the imaginary axis, by Newton's method on
-// Re lambda(V) with d lambda / dV = w^H A'(V) v / w^H v; empty if the iteration leaves
-// [lo, hi], loses its mode or does not settle.
-std::optional<HopfPoint> hopf_point(const SpeedDependentStateMatrix& A, double lo, double hi) {
-  std::optional<LeastStable> p = least_stable_pair(A.at(hi));
-  if (!p || !p->accurate) return std::nullopt;
-  std::complex<double> lambda = p->refined;
-  Eigen::VectorXcd &v = p->right, &w = p->left;
+// Where the mode least stable at `hi` (its eigenvalue `top` there) crosses the imaginary
+// axis, by Newton's method on Re lambda(V) with d lambda / dV = w^H A'(V) v / w^H v; empty
+// if the iteration leaves [lo, hi], loses its mode or does not settle.
+std::optional<HopfPoint> hopf_point(const SpeedDependentStateMatrix& A, double lo, double hi,
+                                    std::complex<double> top) {
+  LeastStable p = least_stable_pair(A.at(hi), top);
+  if (!p.accurate) return std::nullopt;
+  std::complex<double> lambda = p.refined;
+  Eigen::VectorXcd &v = p.right, &w = p.left;
   double V = hi;
   for (int it = 0; it < 10; ++it) {
     const std::complex<double> slope = w.dot(A.derivative(V).cast<std::complex<double>>() * v) / w.dot(v);
@@ -356,18 +368,27 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
     throw std::invalid_argument("linear critical speed: speeds must be positive and ascending");
   const SpeedDependentStateMatrix A(params, table, o, speeds.front(), speeds.back());
   LinearCriticalSpeed r;
+  std::optional<std::complex<double>> last;  // the least stable eigenvalue growth() last found
   auto growth = [&](double v) {
     ++r.eigen_solutions;
-    return least_stable_real_part(A.at(v));
+    last = least_stable_value(A.at(v));
+    return last ? last->real() : -std::numeric_limits<double>::infinity();
   };
   // The modes, with their shapes, of the car at speed v (its own car for the dof table).
   auto modes_at = [&](double v) {
     return modes(linearised_car(params, table, v, o), StateMatrix{A.at(v), A.states()});
   };
   auto least_stable_at = [&](double v) { return least_stable_mode(params, StateMatrix{A.at(v), A.states()}); };
+  // The same at the speed growth() just solved, from its eigenvalue.
+  auto least_stable_last = [&](double v) {
+    if (!last) throw std::runtime_error("least stable mode: the state matrix has no modes");
+    const LeastStable p = least_stable_pair(A.at(v), *last);
+    return describe_mode(p.value, p.right, dof_table(params), A.states());
+  };
   if (scan_modes)
     for (double v : speeds) r.scan.push_back({v, modes_at(v)});
   double lo = 0.0, hi = 0.0, g_lo = 0.0, g_hi = 0.0;
+  std::complex<double> top;  // the least stable eigenvalue at hi
   bool bracket = false;
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     const double g = growth(speeds[i]);
@@ -375,11 +396,12 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
       if (i == 0) {
         r.status = LinearCriticalSpeed::Status::unstable_at_lowest_speed;
         r.speed = speeds[0];
-        r.mode = least_stable_at(speeds[0]);
+        r.mode = least_stable_last(speeds[0]);
         return r;
       }
       hi = speeds[i];
       g_hi = g;
+      top = *last;
       bracket = true;
       break;
     }
@@ -389,13 +411,12 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   if (!bracket) {
     r.status = LinearCriticalSpeed::Status::stable_in_range;
     r.speed = speeds.back();
-    r.mode = least_stable_at(speeds.back());
+    r.mode = least_stable_last(speeds.back());
     return r;
   }
   // The crossing of the mode least stable at hi, taken when every mode is stable just
   // below it: the growth rate changes sign there, and within the tolerance.
-  ++r.eigen_solutions;  // hopf_point's, at hi
-  if (const std::optional<HopfPoint> hopf = hopf_point(A, lo, hi);
+  if (const std::optional<HopfPoint> hopf = hopf_point(A, lo, hi, top);
       hopf && growth(std::max(lo, hopf->speed - 0.5 * tolerance)) < 0.0) {
     r.status = LinearCriticalSpeed::Status::found;
     r.speed = hopf->speed;
