@@ -200,7 +200,10 @@ void WheelRailSide::fade_in(double shift, double c, double s, WheelPatches& P) c
     for (int i = first; i <= j; ++i) w[i] *= fade(S - P.patch[i].gap, right_scale);
     for (int i = j + 1; i <= last; ++i) w[i] *= fade(S - P.patch[i].gap, left_scale);
   }
-  for (int i = 0; i < P.count; ++i) P.patch[i].hertz_stiffness *= w[i];
+  for (int i = 0; i < P.count; ++i) {
+    P.patch[i].hertz_stiffness *= w[i];
+    P.patch[i].fade = w[i];
+  }
 }
 
 bool WheelRailSide::describe(double shift, double roll, double c, double s, double y_w, PatchGeometry& p) const {

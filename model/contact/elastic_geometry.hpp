@@ -57,6 +57,7 @@ struct PatchGeometry {
   double hertz_stiffness = 0.0; // N = hertz_stiffness * (normal approach)^(3/2), times the
                                 // fade-in weight (find only) when a neighbour's overlap
                                 // joins its own
+  double fade = 1.0;            // that weight
   KalkerCoefficients kalker;    // at the patch's a/b
 };
 

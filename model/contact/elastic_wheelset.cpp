@@ -341,7 +341,8 @@ WheelsetContact solve_elastic_wheelset(const ElasticWheelsetGeometry& g, const W
       pm.c = plane_cosine(q);
       pm.s = q.rail_slope * pm.c;
       pm.normal_constant = q.hertz_stiffness * pm.c * std::sqrt(pm.c);
-      pm.cube_root = std::cbrt(pm.normal_constant);
+      // Its cube root from the Hertz compliance (hertz_stiffness = fade / compliance^(3/2)).
+      pm.cube_root = std::sqrt(pm.c / q.hertz.compliance) * (q.fade == 1.0 ? 1.0 : std::cbrt(q.fade));
       // Kalker's coefficients at unit n: the semi-axes' constants (a = rolling_axis n).
       const CreepCoefficients unit =
           p.table_creep ? *p.table_creep

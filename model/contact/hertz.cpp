@@ -14,8 +14,8 @@ namespace {
 // The three functions of rho = B/A >= 1 that Hertz's solution needs.
 struct Ellipse {
   double k;    // minor / major semi-axis
-  double f1;   // (K - E) / e^2
-  double f2;   // f1^(-1/3) K
+  double f1;   // ((K - E) / e^2)^(1/3): the cube root tabulated, one cbrt fewer a patch
+  double f2;   // f1^(-1) K
 };
 
 // Hertz's functions of k = minor/major at m = e^2 = 1 - k^2, with their derivatives in m:
@@ -58,7 +58,8 @@ Ellipse solve_ellipse(double rho) {
   const Bracket x = f_hi == 0.0 ? Bracket{hi, hi} : illinois(excess, lo, hi, excess(lo), f_hi, 1e-15, 1e-15, 200);
   const double k = std::exp(0.5 * (x.lo + x.hi));
   const Functions f = functions(k);
-  return {k, f.P, std::cbrt(1.0 / f.P) * f.K};
+  const double f1 = std::cbrt(f.P);
+  return {k, f1, f.K / f1};
 }
 
 // The functions on a uniform grid of t = ln(B/A), interpolated by cubic Hermite splines
@@ -86,9 +87,9 @@ class HertzTable {
       const double k = std::exp(x);
       dx_dt = 1.0 / ratio_slope(k, f);
       const double dm_dt = -2.0 * k * k * dx_dt;
-      const double f2 = std::cbrt(1.0 / f.P) * f.K;
-      node_[i] = {k, f.P, f2};
-      slope_[i] = {k * dx_dt, f.dP * dm_dt, f2 * (f.dK / f.K - f.dP / (3.0 * f.P)) * dm_dt};
+      const double f1 = std::cbrt(f.P), f2 = f.K / f1;
+      node_[i] = {k, f1, f2};
+      slope_[i] = {k * dx_dt, f1 * f.dP / (3.0 * f.P) * dm_dt, f2 * (f.dK / f.K - f.dP / (3.0 * f.P)) * dm_dt};
     }
   }
 
@@ -123,13 +124,14 @@ HertzShape shape(double rolling_curvature, double lateral_curvature, const Elast
   // A: the smaller half curvature; the major axis lies along its direction.
   const double A = 0.5 * std::min(rolling_curvature, lateral_curvature);
   const double q = 3.0 / (2.0 * kPi * m.contact_modulus());
-  const double major = std::cbrt(q * el.f1 / A);
+  const double scale = std::cbrt(q / A);  // major = (q f1^3 / A)^(1/3), compliance = (q^2 A)^(1/3) f2
+  const double major = scale * el.f1;
   const double minor = el.k * major;
   HertzShape s;
   const bool major_rolling = rolling_curvature <= lateral_curvature;
   s.rolling_axis = major_rolling ? major : minor;
   s.lateral_axis = major_rolling ? minor : major;
-  s.compliance = std::cbrt(q * q * A) * el.f2;
+  s.compliance = q / scale * el.f2;
   return s;
 }
 
