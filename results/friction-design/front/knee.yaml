@@ -25,23 +25,23 @@ vehicle:
     half_truck_spacing: 18.6 ft
     torsional_stiffness: 3e7 N*m/rad
   primary:
-    longitudinal_stiffness: 1464490.8469841802 N/m
+    longitudinal_stiffness: 1461674.225776921 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 281554153.74317485 N/m
+    lateral_stiffness: 528544887.9669742 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 117296589.40788139 N/m
-    bending_stiffness: 14391.559198974273 N*m
+    shear_stiffness: 110405617.56807603 N/m
+    bending_stiffness: 16049.263626019896 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 9076.1532370773675 N
-    vertical_breakout: 4927.4305974122526 N
-    warp_breakout: 4638.1209093322068 N*m
-    centreplate_breakout: 357.64487573144083 N*m
+    lateral_breakout: 36960.645038695671 N
+    vertical_breakout: 3905.6318678554294 N
+    warp_breakout: 4461.0622750376897 N*m
+    centreplate_breakout: 418.90766653581016 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -27,21 +27,21 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 2342210.6644950011 N/m
+    lateral_stiffness: 3788820.0010582493 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 59255955.196472615 N/m
-    bending_stiffness: 90286.277429150548 N*m
+    shear_stiffness: 10419579.247380627 N/m
+    bending_stiffness: 136132.55392064247 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 12933.153623574202 N
-    vertical_breakout: 3892.1939133529372 N
-    warp_breakout: 25418.874895317094 N*m
-    centreplate_breakout: 2148.7121962594683 N*m
+    lateral_breakout: 7921.1381952927013 N
+    vertical_breakout: 6233.194213396654 N
+    warp_breakout: 19267.01060920539 N*m
+    centreplate_breakout: 754.89898551785222 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

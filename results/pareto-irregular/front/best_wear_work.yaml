@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459402.4407872187 N/m
+    longitudinal_stiffness: 1459465.7989113468 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 491848277.67357439 N/m
+    lateral_stiffness: 551087905.33537734 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1463322.5212339193 N/m
-    bending_stiffness: 13558.756946500362 N*m
+    shear_stiffness: 1460005.5537326157 N/m
+    bending_stiffness: 13562.618682123062 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

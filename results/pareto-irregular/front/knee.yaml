@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459394.5435048104 N/m
+    longitudinal_stiffness: 1459465.7989113468 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 534657012.61344385 N/m
+    lateral_stiffness: 551087905.33537734 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459726.4394473657 N/m
-    bending_stiffness: 13568.778745828931 N*m
+    shear_stiffness: 1460005.5537326157 N/m
+    bending_stiffness: 13562.618682123062 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

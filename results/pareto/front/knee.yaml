@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.6034897869 N/m
+    longitudinal_stiffness: 1459392.3852619508 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 3835524.6303540887 N/m
+    lateral_stiffness: 328767533.00472021 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459822.4735422519 N/m
-    bending_stiffness: 13565.122653826276 N*m
+    shear_stiffness: 1460028.2145973784 N/m
+    bending_stiffness: 13559.174648115721 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -27,11 +27,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.294
     longitudinal_damping: 0
-    lateral_stiffness: 1459390.294
+    lateral_stiffness: 212052093.3
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1459390.329
-    bending_stiffness: 13558.18019
+    shear_stiffness: 16244900.9
+    bending_stiffness: 13575.22369
   secondary:
     type: viscous
     wedge_damping: constant

@@ -26,11 +26,11 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 1459390.2937206363 N/m
+    lateral_stiffness: 212052093.34051016 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459390.3293320101 N/m
-    bending_stiffness: 13558.18018776411 N*m
+    shear_stiffness: 16244900.898618018 N/m
+    bending_stiffness: 13575.223690220268 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
