@@ -19,7 +19,7 @@ target_link_libraries(truckopt_integrator_accuracy PRIVATE truckopt_design)
 add_executable(truckopt_metrics_accuracy metrics_accuracy.cpp)
 target_link_libraries(truckopt_metrics_accuracy PRIVATE truckopt_design)
 
-# Not a Google Benchmark: every catalog car's step-observed curve entry on two curves, its
-# time, right-hand sides and metrics, for comparing two builds case by case.
+# Not a Google Benchmark: every elastic catalog car's step-observed curve entry on 2-6
+# degree curves, its time, right-hand sides and metrics, for comparing two builds.
 add_executable(truckopt_catalog_curve_entries catalog_curve_entries.cpp)
 target_link_libraries(truckopt_catalog_curve_entries PRIVATE truckopt_design)

@@ -378,11 +378,11 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   auto modes_at = [&](double v) {
     return modes(linearised_car(params, table, v, o), StateMatrix{A.at(v), A.states()});
   };
-  auto least_stable_at = [&](double v) { return least_stable_mode(params, StateMatrix{A.at(v), A.states()}); };
-  // The same at the speed growth() just solved, from its eigenvalue.
-  auto least_stable_last = [&](double v) {
-    if (!last) throw std::runtime_error("least stable mode: the state matrix has no modes");
-    const LeastStable p = least_stable_pair(A.at(v), *last);
+  // The least stable mode of the state matrix Av, from its least stable eigenvalue (growth()
+  // has it for the speed it last solved).
+  auto mode_of = [&](const Eigen::MatrixXd& Av, const std::optional<std::complex<double>>& value) {
+    if (!value) throw std::runtime_error("least stable mode: the state matrix has no modes");
+    const LeastStable p = least_stable_pair(Av, *value);
     return describe_mode(p.value, p.right, dof_table(params), A.states());
   };
   if (scan_modes)
@@ -396,7 +396,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
       if (i == 0) {
         r.status = LinearCriticalSpeed::Status::unstable_at_lowest_speed;
         r.speed = speeds[0];
-        r.mode = least_stable_last(speeds[0]);
+        r.mode = mode_of(A.at(speeds[0]), last);
         return r;
       }
       hi = speeds[i];
@@ -411,7 +411,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   if (!bracket) {
     r.status = LinearCriticalSpeed::Status::stable_in_range;
     r.speed = speeds.back();
-    r.mode = least_stable_last(speeds.back());
+    r.mode = mode_of(A.at(speeds.back()), last);
     return r;
   }
   // The crossing of the mode least stable at hi, taken when every mode is stable just
@@ -428,7 +428,8 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   const Bracket crossing = illinois(growth, lo, hi, g_lo, g_hi, tolerance, 0.0, 100);
   r.status = LinearCriticalSpeed::Status::found;
   r.speed = 0.5 * (crossing.lo + crossing.hi);
-  r.mode = least_stable_at(crossing.hi);  // the unstable side
+  const Eigen::MatrixXd unstable = A.at(crossing.hi);  // the unstable side
+  r.mode = mode_of(unstable, least_stable_value(unstable));
   return r;
 }
 

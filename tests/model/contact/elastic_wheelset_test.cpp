@@ -42,7 +42,8 @@ TEST(ElasticReference, IsTheSameFromAnyRollGuessOnTreadAndFlange) {
       worst_height = std::max(worst_height, std::abs(g->axle_height - level.axle_height));
       ASSERT_EQ(g->left.count, level.left.count) << Y;
       const double point = std::abs(flange_most(g->left).wheel_y - flange_most(level.left).wheel_y);
-      (i < 32 ? worst_point : worst_point_at_fold) = std::max(i < 32 ? worst_point : worst_point_at_fold, point);
+      double& worst = i < 32 ? worst_point : worst_point_at_fold;
+      worst = std::max(worst, point);
     }
   }
   std::printf("reference from three roll guesses, 0-8 mm: roll within %.3g rad, axle height within %.3g m, "
