@@ -170,7 +170,7 @@ std::shared_ptr<const WheelRailSide> solve_elastic(const ContactSpec& c) {
 ContactTableData build_contact_table(const ContactSpec& c) {
   if (c.type == "table") return read_contact_table_csv(c.file);
   ContactTableData d;
-  if (from_bytes(cached_geometry("rigid table|" + spec_key(c), profile_files(c), [&] { return to_bytes(solve_table(c)); }),
+  if (from_bytes(cached_geometry("rigid table|" + spec_key(c), profile_files(c), [&] { return to_bytes(solve_table(c)); }).view,
                  d))
     return d;
   return solve_table(c);
@@ -195,9 +195,9 @@ ContactTableData contact_table_for(const ContactSpec& spec, ContactTableCache* c
 
 std::shared_ptr<const WheelRailSide> build_elastic_contact(const ContactSpec& c) {
   if (c.type == "table") return solve_elastic(c);  // refused with its reason
-  const std::string bytes =
+  SharedBytes bytes =
       cached_geometry("elastic contact|" + elastic_key(c), profile_files(c), [&] { return solve_elastic(c)->to_bytes(); });
-  if (auto side = WheelRailSide::from_bytes(bytes)) return side;
+  if (auto side = WheelRailSide::from_bytes(std::move(bytes))) return side;
   return solve_elastic(c);
 }
 

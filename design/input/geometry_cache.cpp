@@ -1,5 +1,7 @@
 #include "input/geometry_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -23,7 +25,9 @@ namespace truckopt {
 
 namespace {
 
-constexpr std::string_view kMagic = "truckopt contact geometry 2\n";
+// An entry: this magic, the key, the payload and the payload's checksum, each a field of
+// a ByteWriter, so that the payload's arrays lie aligned in the file.
+constexpr std::string_view kMagic = "truckopt contact geometry 3\n";
 
 // The folder is kept below this many bytes: every rebuilt executable keys new entries,
 // and the old ones are never read again.
@@ -63,6 +67,22 @@ bool read_file(const std::string& path, std::string& out) {
   out.resize(static_cast<std::size_t>(size));
   in.seekg(0);
   return static_cast<bool>(in.read(out.data(), size));
+}
+
+// The file mapped read-only, empty when it cannot be. Entries are never changed in place
+// (written whole and renamed over), so the mapping stays as it was read while it is held.
+SharedBytes map_file(const std::string& path) {
+  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return {};
+  struct stat st {};
+  void* at = MAP_FAILED;
+  if (fstat(fd, &st) == 0 && st.st_size > 0)
+    at = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+  close(fd);
+  if (at == MAP_FAILED) return {};
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  return {std::string_view(static_cast<const char*>(at), size),
+          std::shared_ptr<const void>(at, [size](void* p) { munmap(p, size); })};
 }
 
 }  // namespace
@@ -111,33 +131,29 @@ void tidy_geometry_cache(const std::string& folder, std::uintmax_t limit) {
   }
 }
 
-std::string cached_geometry(const std::string& key, const std::vector<std::string>& files,
+SharedBytes cached_geometry(const std::string& key, const std::vector<std::string>& files,
                             const std::function<std::string()>& build) {
   const std::string folder = geometry_cache_folder();
-  if (folder.empty()) return build();
+  if (folder.empty()) return SharedBytes::copy_of(build());
   std::string full = key + "\n" + executable_identity();
   for (const std::string& f : files) {
     std::string bytes;
-    if (!read_file(f, bytes)) return build();  // the build reports the file's error
+    if (!read_file(f, bytes)) return SharedBytes::copy_of(build());  // the build reports the file's error
     full += fmt::format("\n{}:{:016x}:{}", f, fnv1a(bytes), bytes.size());
   }
   const std::string entry = fmt::format("{}/{:016x}.bin", folder, fnv1a(full));
-  // The payload is checked where it lies in the entry and moved to its front: one copy
-  // of a megabyte in memory, not four (each fresh page costs a fault).
-  std::string stored;
-  if (read_file(entry, stored) && std::string_view(stored).substr(0, kMagic.size()) == kMagic) {
-    ByteReader in(std::string_view(stored).substr(kMagic.size()));
-    std::string_view stored_key, payload;
+  // The entry is mapped and its payload checked and used where it lies: a megabyte read
+  // and copied twice (into a string, then into the geometry's arrays) took 3-5 ms of a
+  // fresh process, the mapping a tenth of that.
+  if (SharedBytes stored = map_file(entry); !stored.view.empty()) {
+    ByteReader in(stored.view);
+    std::string_view magic, stored_key, payload;
     std::uint64_t checksum = 0;
-    if (in.get_view(stored_key) && stored_key == full && in.get_view(payload) && in.get(checksum) &&
-        in.done() && checksum == fnv1a(payload)) {
-      const std::size_t start = static_cast<std::size_t>(payload.data() - stored.data()), size = payload.size();
-      stored.erase(0, start);
-      stored.resize(size);
-      return stored;
-    }
+    if (in.get_view(magic) && magic == kMagic && in.get_view(stored_key) && stored_key == full &&
+        in.get_view(payload) && in.get(checksum) && in.done() && checksum == fnv1a(payload))
+      return {payload, std::move(stored.keeper)};
   }
-  const std::string payload = build();
+  SharedBytes payload = SharedBytes::copy_of(build());
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   tidy_geometry_cache(folder, kFolderLimit);
@@ -147,10 +163,10 @@ std::string cached_geometry(const std::string& key, const std::vector<std::strin
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) return payload;  // nowhere to keep it: built every time
     ByteWriter body;
+    body.put(kMagic);
     body.put(full);
-    body.put(payload);
-    body.put(fnv1a(payload));
-    out.write(kMagic.data(), static_cast<std::streamsize>(kMagic.size()));
+    body.put(payload.view);
+    body.put(fnv1a(payload.view));
     out.write(body.bytes().data(), static_cast<std::streamsize>(body.bytes().size()));
     if (!out.flush()) {
       std::filesystem::remove(temporary, ec);

@@ -20,19 +20,22 @@
 #include <string>
 #include <vector>
 
+#include "contact/byte_stream.hpp"
+
 namespace truckopt {
 
 // The folder entries go in, "" when caching is off.
 std::string geometry_cache_folder();
 
-// The bytes `build` makes for `key`: from the cache when an entry for the key is intact,
-// else built, stored (when the folder can be written) and returned. `files`: the files
+// The bytes `build` makes for `key`: from the cache when an entry for the key is intact
+// (where they lie in the mapped entry, which the result keeps), else built, stored (when
+// the folder can be written) and returned. `files`: the files
 // the geometry is read from, whose contents join the key.
 // What a writer does before it writes: temporary files an hour old go, then entries
 // (*.bin), oldest written first, until the folder holds at most `limit` bytes of them.
 void tidy_geometry_cache(const std::string& folder, std::uintmax_t limit);
 
-std::string cached_geometry(const std::string& key, const std::vector<std::string>& files,
+SharedBytes cached_geometry(const std::string& key, const std::vector<std::string>& files,
                             const std::function<std::string()>& build);
 
 }  // namespace truckopt

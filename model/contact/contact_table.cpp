@@ -150,7 +150,7 @@ std::string to_bytes(const ContactTableData& d) {
   return out.bytes();
 }
 
-bool from_bytes(const std::string& bytes, ContactTableData& d) {
+bool from_bytes(std::string_view bytes, ContactTableData& d) {
   ByteReader in(bytes);
   for (std::vector<double>* v : {&d.y, &d.r_left, &d.r_right, &d.delta_left, &d.delta_right, &d.roll})
     if (!in.get(*v)) return false;

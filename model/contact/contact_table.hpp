@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace truckopt {
@@ -42,7 +43,7 @@ struct ContactTableData {
 
 // A table as bytes and back, for a cache on disk; false for bytes that are not a valid table.
 std::string to_bytes(const ContactTableData& d);
-bool from_bytes(const std::string& bytes, ContactTableData& d);
+bool from_bytes(std::string_view bytes, ContactTableData& d);
 
 class ContactTable {
  public:

@@ -68,25 +68,27 @@ void WheelRailSide::build() {
   for (int k = 0; k <= rolls_; ++k)
     for (int j = 0; j <= 2 * half; ++j)
       minima[k * (2 * half + 1) + j] = scan(options_.table_step * (j - half), roll_at(k));
-  rows_.assign(static_cast<std::size_t>(shifts_) * rolls_, Row{});
-  seeds_.clear();
+  std::vector<Row> rows(static_cast<std::size_t>(shifts_) * rolls_);
+  std::vector<Seed> seeds;
   for (int k = 0; k < rolls_; ++k)
     for (int j = 0; j < shifts_; ++j) {
-      Row& row = rows_[static_cast<std::size_t>(k) * shifts_ + j];
-      row.offset = static_cast<std::uint32_t>(seeds_.size());
+      Row& row = rows[static_cast<std::size_t>(k) * shifts_ + j];
+      row.offset = static_cast<std::uint32_t>(seeds.size());
       for (int dk = 0; dk < 2; ++dk)
         for (int dj = 0; dj < 2; ++dj)
           for (const PatchGeometry& p : minima[(k + dk) * (2 * half + 1) + j + dj]) {
-            const bool known = std::any_of(seeds_.begin() + row.offset, seeds_.end(), [&](const Seed& s) {
+            const bool known = std::any_of(seeds.begin() + row.offset, seeds.end(), [&](const Seed& s) {
               return std::abs(s.wheel_y - p.wheel_y) < 2.0 * options_.table_step;
             });
             const double shift = options_.table_step * (j + dj - half);
             if (!known && row.count < kMaxSeeds) {
-              seeds_.push_back({p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk), shift, p.per_shift, p.per_roll});
+              seeds.push_back({p.wheel_y, p.gap, p.gap_roll, roll_at(k + dk), shift, p.per_shift, p.per_roll});
               ++row.count;
             }
           }
     }
+  rows_ = StoredArray<Row>(std::move(rows));
+  seeds_ = StoredArray<Seed>(std::move(seeds));
 }
 
 bool WheelRailSide::gap_at(double shift, double c, double s, double y_w, GapPoint& out) const {
@@ -365,17 +367,19 @@ std::string WheelRailSide::to_bytes() const {
   return out.bytes();
 }
 
-std::shared_ptr<const WheelRailSide> WheelRailSide::from_bytes(const std::string& bytes) {
+std::shared_ptr<const WheelRailSide> WheelRailSide::from_bytes(SharedBytes bytes) {
   std::shared_ptr<WheelRailSide> side(new WheelRailSide);
-  ByteReader in(bytes);
-  const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) && in.get(side->rows_) &&
-                    in.get(side->seeds_) && in.get(side->shifts_) && in.get(side->rolls_) && in.get(side->flange_tip_);
+  ByteReader in(bytes.view);
+  const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) &&
+                    in.get_in_place(side->rows_) && in.get_in_place(side->seeds_) && in.get(side->shifts_) &&
+                    in.get(side->rolls_) && in.get(side->flange_tip_);
   if (!read || !in.done() || side->shifts_ < 1 || side->rolls_ < 1 ||
       side->rows_.size() != static_cast<std::size_t>(side->shifts_) * static_cast<std::size_t>(side->rolls_))
     return nullptr;
   for (const Row& row : side->rows_)  // every row's seeds inside the table
     if (row.count < 0 || row.count > kMaxSeeds || row.offset + static_cast<std::size_t>(row.count) > side->seeds_.size())
       return nullptr;
+  side->stored_ = std::move(bytes.keeper);
   return side;
 }
 

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/byte_stream.hpp"
 #include "contact/hertz.hpp"
 #include "contact/kalker_coefficients.hpp"
 #include "contact/uniform_curve.hpp"
@@ -113,9 +114,13 @@ class WheelRailSide {
   const UniformCurve& rail() const { return rail_; }
 
   // The built side as bytes and back, for a cache on disk (design/input/geometry_cache):
-  // bytes of this build of the program only. nullptr for bytes it cannot read.
+  // bytes of this build of the program only. nullptr for bytes it cannot read. The table
+  // of minima (most of the bytes) is used where it lies in `bytes`, which the side keeps.
   std::string to_bytes() const;
-  static std::shared_ptr<const WheelRailSide> from_bytes(const std::string& bytes);
+  static std::shared_ptr<const WheelRailSide> from_bytes(SharedBytes bytes);
+  static std::shared_ptr<const WheelRailSide> from_bytes(std::string bytes) {
+    return from_bytes(SharedBytes::copy_of(std::move(bytes)));
+  }
 
   // All local minima of the gap at (shift, roll) with gaps (for reports and tests; allocates).
   std::vector<PatchGeometry> scan(double shift, double roll) const;
@@ -174,9 +179,11 @@ class WheelRailSide {
 
   ElasticContactOptions options_;
   UniformCurve wheel_, rail_;
-  // rows_[k * shifts_ + j] holds the minima at shifts j, j + 1 and rolls k, k + 1.
-  std::vector<Row> rows_;
-  std::vector<Seed> seeds_;
+  // rows_[k * shifts_ + j] holds the minima at shifts j, j + 1 and rolls k, k + 1: built,
+  // or where they lie in the bytes read (which stored_ keeps).
+  StoredArray<Row> rows_;
+  StoredArray<Seed> seeds_;
+  std::shared_ptr<const void> stored_;
   int shifts_ = 0, rolls_ = 0;
   double flange_tip_ = 0.0;
 };

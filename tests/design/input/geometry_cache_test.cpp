@@ -31,6 +31,12 @@ std::vector<std::filesystem::path> entries(const std::filesystem::path& folder) 
   return out;
 }
 
+// The bytes cached_geometry gives, as text.
+std::string cached_text(const std::string& key, const std::vector<std::string>& files,
+                        const std::function<std::string()>& build) {
+  return std::string(cached_geometry(key, files, build).view);
+}
+
 TEST(GeometryCache, ASecondBuildReadsTheEntryAndGetsTheSameBytes) {
   testing::TempFolder dir;
   const CacheFolder cache((dir / "cache").string());
@@ -39,14 +45,25 @@ TEST(GeometryCache, ASecondBuildReadsTheEntryAndGetsTheSameBytes) {
     ++builds;
     return std::string("geometry bytes \0 with a zero", 28);
   };
-  const std::string first = cached_geometry("key", {}, build);
-  const std::string second = cached_geometry("key", {}, build);
+  const std::string first = cached_text("key", {}, build);
+  const std::string second = cached_text("key", {}, build);
   EXPECT_EQ(builds, 1);
   EXPECT_EQ(first, second);
   EXPECT_EQ(entries(dir / "cache").size(), 1u);
-  cached_geometry("another key", {}, build);
+  cached_text("another key", {}, build);
   EXPECT_EQ(builds, 2);
   EXPECT_EQ(entries(dir / "cache").size(), 2u);
+}
+
+// The geometry's arrays are used where they lie in the entry, which needs them aligned.
+TEST(GeometryCache, ThePayloadLiesAlignedBuiltOrRead) {
+  testing::TempFolder dir;
+  const CacheFolder cache((dir / "cache").string());
+  for (int pass = 0; pass < 2; ++pass) {  // built, then read from the entry
+    const SharedBytes b = cached_geometry("key", {}, [] { return std::string(1001, 'g'); });
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.view.data()) % kByteAlignment, 0u) << pass;
+    EXPECT_EQ(b.view, std::string(1001, 'g'));
+  }
 }
 
 TEST(GeometryCache, ADamagedEntryIsRebuiltAndReplaced) {
@@ -57,20 +74,20 @@ TEST(GeometryCache, ADamagedEntryIsRebuiltAndReplaced) {
     ++builds;
     return std::string(1000, 'g');
   };
-  cached_geometry("key", {}, build);
+  cached_text("key", {}, build);
   const std::filesystem::path entry = entries(dir / "cache").at(0);
   for (const std::uintmax_t size : {std::uintmax_t{0}, std::uintmax_t{40}, std::filesystem::file_size(entry) - 1}) {
     std::filesystem::resize_file(entry, size);  // a write cut short, or a truncated copy
-    EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+    EXPECT_EQ(cached_text("key", {}, build), std::string(1000, 'g'));
   }
   {  // one byte of the payload changed: the checksum catches it
     std::fstream f(entry, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(entry) - 20));
     f.put('x');
   }
-  EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+  EXPECT_EQ(cached_text("key", {}, build), std::string(1000, 'g'));
   EXPECT_EQ(builds, 5);
-  EXPECT_EQ(cached_geometry("key", {}, build), std::string(1000, 'g'));
+  EXPECT_EQ(cached_text("key", {}, build), std::string(1000, 'g'));
   EXPECT_EQ(builds, 5);  // the last rebuild was stored intact
 }
 
@@ -81,10 +98,10 @@ TEST(GeometryCache, AChangedProfileFileIsANewEntry) {
   std::ofstream(profile) << "0,0\n";
   int builds = 0;
   auto build = [&] { return std::to_string(++builds); };
-  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "1");
-  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "1");
+  EXPECT_EQ(cached_text("key", {profile.string()}, build), "1");
+  EXPECT_EQ(cached_text("key", {profile.string()}, build), "1");
   std::ofstream(profile) << "0,1\n";
-  EXPECT_EQ(cached_geometry("key", {profile.string()}, build), "2");
+  EXPECT_EQ(cached_text("key", {profile.string()}, build), "2");
 }
 
 TEST(GeometryCache, AKilledWritersTemporaryFileIsRemovedOnceStale) {
