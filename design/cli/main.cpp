@@ -44,14 +44,30 @@ namespace {
 // a virtual machine a page fault costs about 9 us: a `truckopt simulate` faulted 1,656
 // times, 593 with huge pages, and took 7-11 % less time (farm-bench, two runs of 21
 // pairs). With huge pages off, or another allocator (the sanitizers'), nothing changes.
+// The heap's part below the advised range is taken by one block that is never touched
+// (virtual memory only), so that allocations start in the huge pages. Before, the first
+// 1.9 MB of them were 4 kB pages, 470 faults of a simulate's 850 (bench/README.md, seventh
+// pass).
 void back_heap_with_huge_pages() {
   constexpr std::size_t kReserve = 32u << 20, kHuge = 2u << 20, kDefaultTopPad = 128u << 10;
   mallopt(M_TOP_PAD, kReserve);
-  void* grow = std::malloc(1u << 20);  // more than the initial heap holds: it grows by kReserve
-  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(grow) + kHuge - 1) & ~(kHuge - 1);
+  constexpr std::size_t kGrow = 1u << 20;  // more than the initial heap holds: it grows by kReserve
+  void* grow = std::malloc(kGrow);
+  const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(grow);
+  // Above the grown block's end, where malloc has written the rest of the heap's header
+  // (a 2 MB range with a page in use before the advice stays in 4 kB pages).
+  const std::uintptr_t lo = (start + kGrow + 64 + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
-  if (grow && hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  const bool advised = grow && hi > lo && madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
   std::free(grow);
+  if (advised) {
+    static void* unaligned_head = nullptr;  // kept, so that it is never counted as a leak
+    unaligned_head = std::malloc(lo - start);
+    if (reinterpret_cast<std::uintptr_t>(unaligned_head) != start) {  // not where the freed block was: the heap is not as assumed
+      std::free(unaligned_head);
+      unaligned_head = nullptr;
+    }
+  }
   mallopt(M_TOP_PAD, kDefaultTopPad);
 }
 
