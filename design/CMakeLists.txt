@@ -72,6 +72,7 @@ add_library(truckopt_design
   output/report.cpp
   output/run_directory.cpp
   output/run_lock.cpp
+  output/side_thread.cpp
   ${TRUCKOPT_CATALOG_CPP}
   ${TRUCKOPT_REVISION_CPP}
 )

@@ -57,8 +57,9 @@ int run_simulate(const SimulateArgs& args) {
     RunDirectory dir(args.out, "simulate");
     dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
     dir.write("version.txt", tool_version() + "\n");
-    dir.write("timeseries.csv", timeseries_csv(r));
-    dir.write("patches.csv", patches_csv(r));
+    const HistoriesCsv histories = histories_csv(r);
+    dir.write("timeseries.csv", histories.timeseries);
+    dir.write("patches.csv", histories.patches);
     dir.write("summary.json", summary_json(c, r, s));
     if (!args.no_figures) write_figures(dir, c, r);
 
