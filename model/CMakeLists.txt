@@ -14,6 +14,8 @@ add_library(truckopt_model
   contact/elastic_reference_sweep.cpp
   contact/elastic_wheelset.cpp
   contact/hertz.cpp
+  contact/hertz_functions.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/hertz_table.cpp
   contact/kalker_coefficients.cpp
   contact/placement.cpp
   contact/profile.cpp
@@ -34,4 +36,15 @@ add_library(truckopt_model
   vehicle_params.cpp
 )
 target_include_directories(truckopt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The Hertz table, computed when the program is built by the code that computes it in the
+# model (contact/hertz_table.hpp): the same doubles, without 1.1 ms at every start.
+add_executable(truckopt_hertz_table contact/hertz_table_main.cpp contact/hertz_functions.cpp)
+target_include_directories(truckopt_hertz_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hertz_table.cpp
+  COMMAND truckopt_hertz_table ${CMAKE_CURRENT_BINARY_DIR}/hertz_table.cpp
+  DEPENDS truckopt_hertz_table
+  COMMENT "Computing the Hertz table"
+  VERBATIM)
 target_link_libraries(truckopt_model PUBLIC Eigen3::Eigen truckopt_integrators)

@@ -10,8 +10,8 @@
 // K, E the complete elliptic integrals, and then, at normal load N,
 //   major^3 = 3 N (K - E) / (2 pi A E* e^2),   approach = A major^2 e^2 K / (K - E),
 // where 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2. The three functions of B/A are tabulated
-// once (HertzTable) on a fine logarithmic grid and interpolated by cubic Hermite splines,
-// so a patch's constants cost a few multiplications in the derivative.
+// when the program is built (hertz_table.hpp) on a fine logarithmic grid and interpolated
+// by cubic Hermite splines, so a patch's constants cost a few multiplications.
 #pragma once
 
 namespace truckopt {
