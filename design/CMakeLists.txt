@@ -67,6 +67,8 @@ add_library(truckopt_design
   input/units.cpp
   input/yaml_document.cpp
   output/evaluation_db.cpp
+  output/history_rows.cpp
+  output/history_stream.cpp
   output/html_report.cpp
   output/key_numbers.cpp
   output/report.cpp

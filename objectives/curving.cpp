@@ -52,10 +52,11 @@ CurvingSummary summarize_curving(const std::vector<Observation>& samples, double
   return m.summary();
 }
 
-CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options) {
+CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options,
+                       const ObservationSink& samples) {
   CurvingMeter meter(car.params().friction_coefficient, car.params().static_wheel_load(kGravity));
   CurvingRun r;
-  r.simulation = simulate(car, initial, options, [&](const Observation& o) { meter.add(o); });
+  r.simulation = simulate(car, initial, options, [&](const Observation& o) { meter.add(o); }, samples);
   r.curving = meter.summary();
   return r;
 }

@@ -67,6 +67,8 @@ struct CurvingRun {
   SimulationResult simulation;
   CurvingSummary curving;
 };
-CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options);
+// `samples`: simulate's, each output sample as it is made.
+CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options,
+                       const ObservationSink& samples = {});
 
 }  // namespace truckopt

@@ -10,6 +10,7 @@
 #include "input/case_reader.hpp"
 #include "input/case_writer.hpp"
 #include "curving.hpp"
+#include "output/history_stream.hpp"
 #include "output/report.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
@@ -51,15 +52,17 @@ int run_simulate(const SimulateArgs& args) {
       Workspace ws = car.make_workspace();
       c.initial = car.centred_equilibrium(ws);
     }
-    const CurvingRun run = run_curving(car, *c.initial, c.simulation);
+    StreamedHistories histories(sample_capacity(c.simulation));
+    const CurvingRun run =
+        run_curving(car, *c.initial, c.simulation, [&](const Observation& o) { histories.add(o); });
     const SimulationResult& r = run.simulation;
     const CurvingSummary& s = run.curving;
     RunDirectory dir(args.out, "simulate");
     dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
     dir.write("version.txt", tool_version() + "\n");
-    const HistoriesCsv histories = histories_csv(r);
-    dir.write("timeseries.csv", histories.timeseries);
-    dir.write("patches.csv", histories.patches);
+    const HistoriesCsv texts = histories.finish(r);
+    dir.write("timeseries.csv", texts.timeseries);
+    dir.write("patches.csv", texts.patches);
     dir.write("summary.json", summary_json(c, r, s));
     if (!args.no_figures) write_figures(dir, c, r);
 

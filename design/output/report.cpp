@@ -13,93 +13,22 @@
 
 #include "channels.hpp"
 #include "output/csv_text.hpp"
-#include "output/side_thread.hpp"
+#include "output/history_rows.hpp"
 
 namespace truckopt {
 
-namespace {
-
-// Each history's text, allocated before a row is formatted (the size is estimated), then
-// its rows: histories_csv allocates both on its own thread before it formats one of them
-// on a second thread, which then allocates nothing (a thread's first allocation opens it
-// an arena of fresh 4 kB pages outside the main heap's huge pages: 8 % slower in all).
-CsvText timeseries_text(const SimulationResult& r) {
-  std::string header = "time_s,distance_m";
-  for (const Channel& c : channels()) header += "," + c.column();
-  // Fields print as at most 14 characters (-1.234567e+00,).
-  return CsvText(header + "\n", header.size() + r.samples.size() * (channels().size() + 2) * 14);
-}
-
-void timeseries_rows(const SimulationResult& r, CsvText& csv) {
-  for (const Observation& o : r.samples) {
-    csv.fixed(o.time, 6).fixed(o.distance, 6);
-    for (const Channel& c : channels()) csv.scientific(c.value(o), 6);
-    csv.end_row();
-  }
-}
-
-// The patches a row is written for.
-template <class Patch>
-void for_each_loaded_patch(const SimulationResult& r, Patch patch) {
-  for (const Observation& o : r.samples)
-    for (int i = 0; i < kWheelsetCount; ++i)
-      for (int side = 0; side < 2; ++side) {
-        const WheelObservation& w = side == 0 ? o.wheelset[i].left : o.wheelset[i].right;
-        for (int k = 0; k < w.patch_count; ++k)
-          if (w.patches[k].normal > 0.0) patch(o, i, side, k, w.patches[k]);
-      }
-}
-
-CsvText patches_text(const SimulationResult& r) {
-  std::size_t rows = 0;
-  for_each_loaded_patch(r, [&](const Observation&, int, int, int, const PatchObservation&) { ++rows; });
-  return CsvText(
-      "time_s,wheelset,wheel,patch,normal_N,contact_angle_rad,wheel_y_m,rail_y_m,rolling_radius_m,approach_m,"
-      "creep_longitudinal_N,creep_lateral_N,spin_moment_Nm,wear_number_N\n",
-      rows * 160);  // a row prints as at most about 155 characters
-}
-
-void patches_rows(const SimulationResult& r, CsvText& csv) {
-  static const char* const kWheelset[] = {"1", "2", "3", "4"};
-  static const char* const kPatch[] = {"0", "1", "2", "3"};
-  static_assert(kWheelsetCount == 4 && kMaxPatches <= 4);
-  for_each_loaded_patch(r, [&](const Observation& o, int i, int side, int k, const PatchObservation& p) {
-    csv.fixed(o.time, 6).field(kWheelset[i]).field(side == 0 ? "left" : "right").field(kPatch[k]);
-    csv.scientific(p.normal, 9);
-    for (double v : {p.contact_angle, p.wheel_y, p.rail_y, p.rolling_radius, p.approach, p.creep_longitudinal,
-                     p.creep_lateral, p.spin_moment, p.wear_number})
-      csv.scientific(v, 6);
-    csv.end_row();
-  });
-}
-
-}  // namespace
-
 std::string timeseries_csv(const SimulationResult& r) {
-  CsvText csv = timeseries_text(r);
-  timeseries_rows(r, csv);
+  CsvText csv = timeseries_text(r.samples.size());
+  for (const Observation& o : r.samples) add_timeseries_row(o, csv);
   return csv.take();
 }
 
 std::string patches_csv(const SimulationResult& r) {
-  CsvText csv = patches_text(r);
-  patches_rows(r, csv);
+  std::size_t rows = 0;
+  for (const Observation& o : r.samples) rows += patches_rows_of(o);
+  CsvText csv = patches_text(rows);
+  for (const Observation& o : r.samples) add_patches_rows(o, csv);
   return csv.take();
-}
-
-HistoriesCsv histories_csv(const SimulationResult& r) {
-  HistoriesCsv out;
-  // The side thread's text lives in its own work, not beside this thread's on the stack:
-  // two texts' lengths in one cache line, each written at every field, halved both threads.
-  SideThread formatting([&r, &out, text = patches_text(r)]() mutable {
-    patches_rows(r, text);
-    out.patches = text.take();
-  });
-  CsvText series = timeseries_text(r);
-  timeseries_rows(r, series);
-  out.timeseries = series.take();
-  formatting.join();
-  return out;
 }
 
 std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,

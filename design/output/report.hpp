@@ -14,12 +14,7 @@ std::string timeseries_csv(const SimulationResult& r);
 // One row per sample, wheelset (1-4), wheel (left/right) and loaded patch (normal force
 // above zero), the patches numbered as the contact gives them (0, 1, 2).
 std::string patches_csv(const SimulationResult& r);
-// Both, formatted side by side on two threads (3 ms each for a default curve entry):
-// the same text as the two functions give.
-struct HistoriesCsv {
-  std::string timeseries, patches;
-};
-HistoriesCsv histories_csv(const SimulationResult& r);
+
 std::string summary_json(const CurveEntryCase& c, const SimulationResult& r,
                          const CurvingSummary& s);
 // Renders the thesis's main plots with gnuplot, each from a datablock in plots.gp of the

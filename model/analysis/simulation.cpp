@@ -91,7 +91,7 @@ std::string describe(RunStatus s, const Workspace& ws, double t) {
 // Samples the output grid points in (t0, t1] with `state_at`, stopping on failure.
 template <class StateAt>
 bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, StateAt state_at,
-            Workspace& ws, SimulationResult& r, const ObservationSink& sink) {
+            Workspace& ws, SimulationResult& r, const ObservationSink& sink, const ObservationSink& samples) {
   for (;; ++next) {
     const double t = next * dt;
     if (t > t1 + 1e-12 * std::max(1.0, t1)) return true;
@@ -99,6 +99,7 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     Observation o;
     if (!observe(car, t, state_at(std::min(t, t1)), ws, o)) return false;
     r.samples.push_back(o);
+    if (samples) samples(o);
     if (sink) sink(o);
   }
 }
@@ -121,8 +122,14 @@ BdfOptions bdf_options(const StiffOptions& o) {
 
 }  // namespace
 
+std::size_t sample_capacity(const SimulationOptions& opt) {
+  // The grid's points from t = 0 and the run's end between two of them.
+  return opt.output_grid ? static_cast<std::size_t>(std::ceil(opt.duration / opt.output_interval)) + 2 : 2;
+}
+
 SimulationResult simulate(const FreightCar& car, const State& initial,
-                          const SimulationOptions& opt, const ObservationSink& sink) {
+                          const SimulationOptions& opt, const ObservationSink& sink,
+                          const ObservationSink& samples) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult r;
   std::string why;
@@ -148,14 +155,14 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.status = s;
     r.message = describe(s, ws, t);
   };
-  if (opt.output_grid)
-    r.samples.reserve(static_cast<std::size_t>(std::ceil(opt.duration / opt.output_interval)) + 2);
+  r.samples.reserve(sample_capacity(opt));
   Observation o0;
   if (!observe(car, 0.0, initial, ws_obs, o0)) {
     fail(from_model(ws_obs.status), ws_obs, 0.0);
     return r;
   }
   r.samples.push_back(o0);
+  if (samples) samples(o0);
   if (sink) sink(o0);
   long next = 1;
   const double T = opt.duration, dt_out = opt.output_interval;
@@ -208,7 +215,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       break;
     }
     if (opt.output_grid && !sample(car, next, dt_out, stepper->t_old(), stepper->t(),
-                                   [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink)) {
+                                   [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink, samples)) {
       fail(from_model(ws_obs.status), ws_obs, next * dt_out);
       break;
     }
@@ -222,7 +229,10 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
         fail(from_model(ws_obs.status), ws_obs, t);
         break;
       }
-      if (end) r.samples.push_back(o);
+      if (end) {
+        r.samples.push_back(o);
+        if (samples) samples(o);
+      }
       if (sink) sink(o);
     }
   }

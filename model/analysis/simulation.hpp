@@ -83,7 +83,13 @@ struct SimulationResult {
 // comes from the integration and not from the output interval.
 using ObservationSink = std::function<void(const Observation&)>;
 
+// `samples`, if given, receives each output sample as it joins the result's samples (the
+// sink sees them too, among the step ends): for writers that keep pace with the run.
 SimulationResult simulate(const FreightCar& car, const State& initial,
-                          const SimulationOptions& options, const ObservationSink& sink = {});
+                          const SimulationOptions& options, const ObservationSink& sink = {},
+                          const ObservationSink& samples = {});
+
+// The most samples a run with these options keeps (its result's samples never hold more).
+std::size_t sample_capacity(const SimulationOptions& options);
 
 }  // namespace truckopt

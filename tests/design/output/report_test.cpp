@@ -108,21 +108,6 @@ TEST(PatchesCsv, TheRigidTableGivesOnePatchPerWheel) {
   EXPECT_EQ(rows.size(), r.samples.size() * 2 * kWheelsetCount);
 }
 
-// The two histories formatted side by side are the texts each gives on its own, for a run
-// with two-point contact and a run stopped part way (fewer rows than reserved for).
-TEST(HistoriesCsv, TheTwoThreadsWriteWhatEachWritesAlone) {
-  for (const SimulationResult& r : {baseline_run(), [] {
-                                      SimulationResult cut = baseline_run();
-                                      cut.samples.resize(cut.samples.size() / 3);
-                                      return cut;
-                                    }()}) {
-    const HistoriesCsv both = histories_csv(r);
-    EXPECT_EQ(both.timeseries, timeseries_csv(r));
-    EXPECT_EQ(both.patches, patches_csv(r));
-    EXPECT_GT(std::count(both.patches.begin(), both.patches.end(), '\n'), static_cast<long>(r.samples.size()));
-  }
-}
-
 // One CSV line's fields.
 std::vector<std::string> fields(const std::string& line) {
   std::vector<std::string> out;

@@ -1,0 +1,65 @@
+// Tests of design/output/history_stream.cpp: the histories formatted while the run goes
+// on are the texts timeseries_csv and patches_csv give after it, whatever the run's length.
+#include "output/history_stream.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "curving.hpp"
+#include "output/report.hpp"
+#include "support/cases.hpp"
+
+namespace truckopt {
+namespace {
+
+struct StreamedRun {
+  SimulationResult result;
+  HistoriesCsv texts;
+};
+
+// `room`: the share of the run's samples the stream is made for.
+StreamedRun streamed(const std::vector<std::string>& overrides, double room = 1.0) {
+  const CurveEntryCase c = testing::catalog_case("baseline", overrides);
+  const FreightCar car = c.make_car();
+  Workspace ws = car.make_workspace();
+  StreamedHistories histories(static_cast<std::size_t>(room * static_cast<double>(sample_capacity(c.simulation))));
+  CurvingRun run =
+      run_curving(car, car.centred_equilibrium(ws), c.simulation, [&](const Observation& o) { histories.add(o); });
+  StreamedRun out{std::move(run.simulation), {}};
+  out.texts = histories.finish(out.result);
+  return out;
+}
+
+TEST(StreamedHistories, AreTheTextsWrittenAfterTheRun) {
+  const StreamedRun run = streamed({});
+  ASSERT_EQ(run.result.status, RunStatus::ok);
+  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
+  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+  // Two-point flange contact: more patch rows than wheel rows.
+  EXPECT_GT(std::count(run.texts.patches.begin(), run.texts.patches.end(), '\n'),
+            static_cast<long>(run.result.samples.size() * 8));
+}
+
+TEST(StreamedHistories, AShortRunsToo) {
+  // 38 samples (10 ms apart, and the end): not a whole number of the stream's batches.
+  const StreamedRun run = streamed({"run.duration=0.365"});
+  ASSERT_EQ(run.result.samples.size(), 38u);
+  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
+  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+}
+
+TEST(StreamedHistories, MoreSamplesThanRoomForAreFormattedAfterTheRun) {
+  const StreamedRun run = streamed({"run.duration=0.5"}, 0.5);
+  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
+  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+}
+
+TEST(StreamedHistories, ARunThatNeverFinishesLeavesNoThreadBehind) {
+  StreamedHistories histories(10);
+  Observation o;
+  histories.add(o);
+}  // the destructor stops and joins the side thread: a hang or a crash fails the test
+
+}  // namespace
+}  // namespace truckopt
