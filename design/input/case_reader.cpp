@@ -359,7 +359,7 @@ CurveEntryCase read_case_in(const YAML::Node& root_node, const std::string& sour
 }
 
 CurveEntryCase read_case_from_cli(const std::string& file, const std::vector<std::string>& overrides) {
-  CaseDocument doc = file.empty() ? CaseDocument{parse_yaml(catalog_yaml("baseline"), "<embedded baseline>"),
+  CaseDocument doc = file.empty() ? CaseDocument{parse_catalog_yaml(catalog_yaml("baseline"), "<embedded baseline>"),
                                                  "<embedded baseline>"}
                                   : load_case_document(file);
   for (const std::string& o : overrides) {

@@ -55,7 +55,7 @@ bool is_catalog_name(const std::string& name) {
 }
 
 CaseDocument load_case_document(const std::string& name, const std::string& relative_to) {
-  if (is_catalog_name(name)) return {parse_yaml(catalog_yaml(name), name), name};
+  if (is_catalog_name(name)) return {parse_catalog_yaml(catalog_yaml(name), name), name};
   const std::string path = resolve_path(relative_to, name);
   if (!fs::exists(path)) {
     // A mistyped catalog name is the likelier slip than a missing file.

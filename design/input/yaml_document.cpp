@@ -62,6 +62,15 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   }
 }
 
+YAML::Node parse_catalog_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": malformed YAML: " + e.msg);
+  }
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   return parse_yaml(read_input_file(path, kMaxYamlFileBytes, "a YAML file"), path);
 }

@@ -33,6 +33,18 @@ TEST(ParseYaml, ASecondDocumentIsRefusedWithItsLine) {
   EXPECT_NO_THROW(parse_yaml("---\nname: a\n", "case.yaml"));  // one document, marked
 }
 
+// parse_catalog_yaml trusts the catalog to hold one well-formed document an entry: checked
+// here with parse_yaml's count, and the two read the same tree.
+TEST(ParseYaml, EachCatalogEntryIsOneDocumentAndReadsTheSameEitherWay) {
+  for (const CatalogEntry& e : catalog()) {
+    YAML::Node strict, trusted;
+    ASSERT_NO_THROW(strict = parse_yaml(e.yaml, e.name)) << e.name;
+    trusted = parse_catalog_yaml(e.yaml, e.name);
+    EXPECT_EQ(YAML::Dump(strict), YAML::Dump(trusted)) << e.name;
+    EXPECT_TRUE(trusted.IsMap()) << e.name;
+  }
+}
+
 // yaml-cpp 0.7 reads endless empty documents from a line starting ", " (fuzz_case_yaml:
 // 5 GB in 15 s through LoadAll): refused at once, naming the file.
 TEST(ParseYaml, TextThatNeverEndsAsDocumentsIsRefusedAtOnce) {
