@@ -41,6 +41,8 @@ target_include_directories(truckopt_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # model (contact/hertz_table.hpp): the same doubles, without 1.1 ms at every start.
 add_executable(truckopt_hertz_table contact/hertz_table_main.cpp contact/hertz_functions.cpp)
 target_include_directories(truckopt_hertz_table PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# A build tool, not one of the programs in bin/ (a cross build would need it for the host).
+set_target_properties(truckopt_hertz_table PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/hertz_table.cpp
   COMMAND truckopt_hertz_table ${CMAKE_CURRENT_BINARY_DIR}/hertz_table.cpp

@@ -53,10 +53,10 @@ CurvingSummary summarize_curving(const std::vector<Observation>& samples, double
 }
 
 CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options,
-                       const ObservationSink& samples) {
+                       const ObservationSink& output_samples) {
   CurvingMeter meter(car.params().friction_coefficient, car.params().static_wheel_load(kGravity));
   CurvingRun r;
-  r.simulation = simulate(car, initial, options, [&](const Observation& o) { meter.add(o); }, samples);
+  r.simulation = simulate(car, initial, options, [&](const Observation& o) { meter.add(o); }, output_samples);
   r.curving = meter.summary();
   return r;
 }

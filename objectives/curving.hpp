@@ -67,8 +67,8 @@ struct CurvingRun {
   SimulationResult simulation;
   CurvingSummary curving;
 };
-// `samples`: simulate's, each output sample as it is made.
+// `output_samples`: simulate's, each output sample as it is made.
 CurvingRun run_curving(const FreightCar& car, const State& initial, const SimulationOptions& options,
-                       const ObservationSink& samples = {});
+                       const ObservationSink& output_samples = {});
 
 }  // namespace truckopt

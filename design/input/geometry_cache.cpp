@@ -69,8 +69,10 @@ bool read_file(const std::string& path, std::string& out) {
   return static_cast<bool>(in.read(out.data(), size));
 }
 
-// The file mapped read-only, empty when it cannot be. Entries are never changed in place
-// (written whole and renamed over), so the mapping stays as it was read while it is held.
+// The file mapped read-only; read into memory where it cannot be mapped; empty when it
+// cannot be read. Entries are never changed in place (written whole and renamed over), so
+// a mapping stays as it was read while it is held. (An entry cut short by hand while a
+// run holds it would end that run with SIGBUS, as any mapped file does.)
 SharedBytes map_file(const std::string& path) {
   const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return {};
@@ -79,7 +81,10 @@ SharedBytes map_file(const std::string& path) {
   if (fstat(fd, &st) == 0 && st.st_size > 0)
     at = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
   close(fd);
-  if (at == MAP_FAILED) return {};
+  if (at == MAP_FAILED) {
+    std::string bytes;
+    return read_file(path, bytes) ? SharedBytes::copy_of(std::move(bytes)) : SharedBytes{};
+  }
   const std::size_t size = static_cast<std::size_t>(st.st_size);
   return {std::string_view(static_cast<const char*>(at), size),
           std::shared_ptr<const void>(at, [size](void* p) { munmap(p, size); })};

@@ -38,7 +38,7 @@ CsvText patches_text(std::size_t rows) {
   return CsvText(
       "time_s,wheelset,wheel,patch,normal_N,contact_angle_rad,wheel_y_m,rail_y_m,rolling_radius_m,approach_m,"
       "creep_longitudinal_N,creep_lateral_N,spin_moment_Nm,wear_number_N\n",
-      rows * 160);  // a row prints as at most about 155 characters
+      rows * 170);  // a row prints as about 150-165 characters
 }
 
 std::size_t patches_rows_of(const Observation& o) {

@@ -5,12 +5,14 @@
 
 namespace truckopt {
 
-StreamedHistories::StreamedHistories(std::size_t capacity)
-    : series_(timeseries_text(capacity)), patches_(patches_text(capacity * kPatchRowsPerSample)) {
-  // Texts and samples are allocated here, on the caller's thread, inside its heap: the
-  // side thread allocates nothing (its own arena would be fresh 4 kB pages).
-  samples_.reserve(capacity);
-  first_ = samples_.data();
+StreamedHistories::StreamedHistories(std::size_t samples)
+    : ring_(kRing),
+      series_(timeseries_text(samples)),
+      patches_(patches_text(samples * kPatchRowsPerSample / 2)) {
+  // Texts and ring are allocated here, on the caller's thread, in its heap: the side thread
+  // allocates only if a text outgrows its room (its own arena would be fresh 4 kB pages).
+  // One and a half patches a wheel are given room (the elastic baseline has 1.2): a text
+  // that outgrows it is copied once.
   thread_.emplace([this] { format(); });
 }
 
@@ -22,33 +24,52 @@ StreamedHistories::~StreamedHistories() {
 }
 
 void StreamedHistories::add(const Observation& o) {
-  if (overflowed_ || samples_.size() == samples_.capacity()) {
-    overflowed_ = true;
-    return;
+  if (added_ == room_until_) {  // the ring is full as last seen: publish and wait for room
+    std::unique_lock<std::mutex> lock(mutex_);
+    published_ = added_;
+    more_.notify_one();
+    room_.wait(lock, [&] { return formatted_ + kRing > added_ || broken_; });
+    if (broken_) return;  // finish reports the side thread's failure
+    room_until_ = formatted_ + kRing;
   }
-  samples_.push_back(o);
-  if (samples_.size() % kBatch != 0) return;
+  ring_[added_ % kRing] = o;
+  if (++added_ % kBatch != 0) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    published_ = samples_.size();
+    published_ = added_;
   }
   more_.notify_one();
 }
 
 void StreamedHistories::format() {
+  try {
+    format_rows();
+  } catch (...) {  // out of memory: the run's thread must not wait for room any longer
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      broken_ = true;
+    }
+    room_.notify_one();
+    throw;  // to finish, through SideThread::join
+  }
+}
+
+void StreamedHistories::format_rows() {
   std::size_t done = 0;
   for (;;) {
     std::size_t ready = 0;
     bool finished = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
+      formatted_ = done;
+      room_.notify_one();
       more_.wait(lock, [&] { return published_ > done || finished_; });
       ready = published_;
       finished = finished_;
     }
     for (; done < ready; ++done) {
-      add_timeseries_row(first_[done], series_);
-      add_patches_rows(first_[done], patches_);
+      add_timeseries_row(ring_[done % kRing], series_);
+      add_patches_rows(ring_[done % kRing], patches_);
     }
     if (finished) return;
   }
@@ -58,7 +79,7 @@ void StreamedHistories::stop() {
   if (!thread_) return;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    published_ = samples_.size();
+    published_ = added_;
     finished_ = true;
   }
   more_.notify_one();
@@ -68,7 +89,7 @@ void StreamedHistories::stop() {
 
 HistoriesCsv StreamedHistories::finish(const SimulationResult& r) {
   stop();
-  if (overflowed_ || samples_.size() != r.samples.size()) return {timeseries_csv(r), patches_csv(r)};
+  if (added_ != r.samples.size()) return {timeseries_csv(r), patches_csv(r)};
   return {series_.take(), patches_.take()};
 }
 

@@ -1,7 +1,8 @@
 // A run's two time histories formatted while it goes on, on a side thread (SideThread):
 // a default curve entry's 5.5 ms of formatting hidden behind its 10 ms of simulation.
-// The simulation hands over each output sample as it is made (simulate's `samples`); the
-// side thread formats them in batches and the texts are ready shortly after the run ends.
+// The simulation hands over each output sample as it is made (simulate's
+// `output_samples`), into a ring of a few dozen; the side thread formats them in batches
+// and the texts are ready shortly after the run ends.
 #pragma once
 
 #include <condition_variable>
@@ -23,31 +24,37 @@ struct HistoriesCsv {
 
 class StreamedHistories {
  public:
-  // For a run of at most `capacity` samples (sample_capacity of its options).
-  explicit StreamedHistories(std::size_t capacity);
+  // For a run of about `samples` output samples (sample_capacity of its options): the
+  // room its texts are given at the start.
+  explicit StreamedHistories(std::size_t samples);
   StreamedHistories(const StreamedHistories&) = delete;
   StreamedHistories& operator=(const StreamedHistories&) = delete;
   ~StreamedHistories();
 
-  // On the run's thread: the next output sample.
+  // On the run's thread: the next output sample (it waits while the side thread is a
+  // ring's worth of samples behind).
   void add(const Observation& o);
   // The texts of `r`'s samples: those handed over, when they are r's (else, which the
   // simulation never gives, formatted afresh from r).
   HistoriesCsv finish(const SimulationResult& r);
 
  private:
-  void format();  // the side thread's work
+  void format();       // the side thread's work
+  void format_rows();  // its rows, until stop
   void stop();
 
-  static constexpr std::size_t kBatch = 16;  // samples a wake-up: 40 wake-ups, not 600
-  std::vector<Observation> samples_;  // reserved: never reallocated, so the side thread
-  const Observation* first_;          // reads its elements through first_ only
-  bool overflowed_ = false;           // more samples than capacity: not streamed
+  static constexpr std::size_t kBatch = 16;         // samples a wake-up: 40 wake-ups, not 600
+  static constexpr std::size_t kRing = 8 * kBatch;  // samples held: 0.4 MB, whatever the run
+  std::vector<Observation> ring_;  // sample n in slot n % kRing, from n's add until formatted
+  std::size_t added_ = 0;          // the run's thread only
+  std::size_t room_until_ = kRing; // added_ may grow to this before the run's thread asks again
   std::mutex mutex_;
-  std::condition_variable more_;
-  std::size_t published_ = 0;         // samples the side thread may format (under mutex_)
-  bool finished_ = false;             // (under mutex_)
-  CsvText series_, patches_;          // the side thread's only, until it has ended
+  std::condition_variable more_, room_;
+  std::size_t published_ = 0;      // under mutex_: samples the side thread may format
+  std::size_t formatted_ = 0;      // under mutex_: samples formatted (their slots free again)
+  bool finished_ = false;          // under mutex_
+  bool broken_ = false;            // under mutex_: the side thread failed
+  CsvText series_, patches_;       // the side thread's only, until it has ended
   std::optional<SideThread> thread_;
 };
 

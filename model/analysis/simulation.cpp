@@ -91,7 +91,7 @@ std::string describe(RunStatus s, const Workspace& ws, double t) {
 // Samples the output grid points in (t0, t1] with `state_at`, stopping on failure.
 template <class StateAt>
 bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, StateAt state_at,
-            Workspace& ws, SimulationResult& r, const ObservationSink& sink, const ObservationSink& samples) {
+            Workspace& ws, SimulationResult& r, const ObservationSink& sink, const ObservationSink& output_samples) {
   for (;; ++next) {
     const double t = next * dt;
     if (t > t1 + 1e-12 * std::max(1.0, t1)) return true;
@@ -99,7 +99,7 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     Observation o;
     if (!observe(car, t, state_at(std::min(t, t1)), ws, o)) return false;
     r.samples.push_back(o);
-    if (samples) samples(o);
+    if (output_samples) output_samples(o);
     if (sink) sink(o);
   }
 }
@@ -129,7 +129,7 @@ std::size_t sample_capacity(const SimulationOptions& opt) {
 
 SimulationResult simulate(const FreightCar& car, const State& initial,
                           const SimulationOptions& opt, const ObservationSink& sink,
-                          const ObservationSink& samples) {
+                          const ObservationSink& output_samples) {
   const auto wall_start = std::chrono::steady_clock::now();
   SimulationResult r;
   std::string why;
@@ -162,7 +162,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     return r;
   }
   r.samples.push_back(o0);
-  if (samples) samples(o0);
+  if (output_samples) output_samples(o0);
   if (sink) sink(o0);
   long next = 1;
   const double T = opt.duration, dt_out = opt.output_interval;
@@ -215,7 +215,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       break;
     }
     if (opt.output_grid && !sample(car, next, dt_out, stepper->t_old(), stepper->t(),
-                                   [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink, samples)) {
+                                   [&](double tt) { return stepper->dense(tt); }, ws_obs, r, sink, output_samples)) {
       fail(from_model(ws_obs.status), ws_obs, next * dt_out);
       break;
     }
@@ -231,7 +231,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
       }
       if (end) {
         r.samples.push_back(o);
-        if (samples) samples(o);
+        if (output_samples) output_samples(o);
       }
       if (sink) sink(o);
     }

@@ -83,11 +83,11 @@ struct SimulationResult {
 // comes from the integration and not from the output interval.
 using ObservationSink = std::function<void(const Observation&)>;
 
-// `samples`, if given, receives each output sample as it joins the result's samples (the
-// sink sees them too, among the step ends): for writers that keep pace with the run.
+// `output_samples`, if given, receives each output sample as it joins the result's samples
+// (the sink sees them too, among the step ends): for writers that keep pace with the run.
 SimulationResult simulate(const FreightCar& car, const State& initial,
                           const SimulationOptions& options, const ObservationSink& sink = {},
-                          const ObservationSink& samples = {});
+                          const ObservationSink& output_samples = {});
 
 // The most samples a run with these options keeps (its result's samples never hold more).
 std::size_t sample_capacity(const SimulationOptions& options);

@@ -34,7 +34,10 @@ struct SharedBytes {
 };
 
 // A read-only array held in a vector of its own, or lying in bytes another object keeps
-// (StoredArray::in_place); copies and moves keep pointing at the right elements.
+// (StoredArray::in_place); copies and moves keep pointing at the right elements. In place,
+// the elements are the bytes another process wrote for this build of the program (the
+// types are trivially copyable: the cache's reading of them as objects is that of
+// memcpy, without the copy).
 template <class T>
 class StoredArray {
  public:
@@ -47,7 +50,10 @@ class StoredArray {
     return a;
   }
   StoredArray(const StoredArray& o) : own_(o.own_), data_(o.owns() ? own_.data() : o.data_), size_(o.size_) {}
-  StoredArray(StoredArray&& o) noexcept : own_(std::move(o.own_)), data_(o.data_), size_(o.size_) {}
+  StoredArray(StoredArray&& o) noexcept : own_(std::move(o.own_)), data_(o.data_), size_(o.size_) {
+    o.data_ = nullptr;  // empty, not a view of the elements it gave away
+    o.size_ = 0;
+  }
   StoredArray& operator=(StoredArray o) noexcept {
     own_.swap(o.own_);
     std::swap(data_, o.data_);
@@ -85,6 +91,7 @@ class ByteWriter {
   }
   void put(std::string_view s) { put_array(s.data(), s.size()); }
   void put(const std::string& s) { put_array(s.data(), s.size()); }
+  void put(const char*) = delete;  // a pointer's value, not its text: say string_view
   const std::string& bytes() const { return bytes_; }
 
  private:
@@ -123,6 +130,7 @@ class ByteReader {
     s.assign(view);
     return true;
   }
+  bool get(std::string_view&) = delete;  // a pointer and a length as raw bytes: get_view
   // A string's bytes where they lie, uncopied (valid while the reader's bytes are).
   bool get_view(std::string_view& s) {
     const char* data = nullptr;

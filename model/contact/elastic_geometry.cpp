@@ -368,6 +368,7 @@ std::string WheelRailSide::to_bytes() const {
 }
 
 std::shared_ptr<const WheelRailSide> WheelRailSide::from_bytes(SharedBytes bytes) {
+  if (!bytes.keeper) bytes = SharedBytes::copy_of(std::string(bytes.view));  // nothing keeps them: a copy does
   std::shared_ptr<WheelRailSide> side(new WheelRailSide);
   ByteReader in(bytes.view);
   const bool read = in.get(side->options_) && side->wheel_.read(in) && side->rail_.read(in) &&

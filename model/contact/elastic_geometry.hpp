@@ -115,7 +115,8 @@ class WheelRailSide {
 
   // The built side as bytes and back, for a cache on disk (design/input/geometry_cache):
   // bytes of this build of the program only. nullptr for bytes it cannot read. The table
-  // of minima (most of the bytes) is used where it lies in `bytes`, which the side keeps.
+  // of minima (most of the bytes) is used where it lies in `bytes`, which the side keeps
+  // (bytes without a keeper are copied first).
   std::string to_bytes() const;
   static std::shared_ptr<const WheelRailSide> from_bytes(SharedBytes bytes);
   static std::shared_ptr<const WheelRailSide> from_bytes(std::string bytes) {

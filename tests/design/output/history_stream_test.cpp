@@ -1,5 +1,6 @@
 // Tests of design/output/history_stream.cpp: the histories formatted while the run goes
-// on are the texts timeseries_csv and patches_csv give after it, whatever the run's length.
+// on are the texts timeseries_csv and patches_csv give after it, whatever the run's length
+// and however far the side thread falls behind.
 #include "output/history_stream.hpp"
 
 #include <gtest/gtest.h>
@@ -49,10 +50,26 @@ TEST(StreamedHistories, AShortRunsToo) {
   EXPECT_EQ(run.texts.patches, patches_csv(run.result));
 }
 
-TEST(StreamedHistories, MoreSamplesThanRoomForAreFormattedAfterTheRun) {
-  const StreamedRun run = streamed({"run.duration=0.5"}, 0.5);
+TEST(StreamedHistories, TextsOutgrowingTheirRoomGrow) {
+  const StreamedRun run = streamed({"run.duration=0.5"}, 0.2);
   EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
   EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+}
+
+// Samples handed over faster than they are formatted: the run's thread waits for room in
+// the ring (128 samples), and every sample is written once, in order.
+TEST(StreamedHistories, ARingOfSamplesWaitsForTheSideThread) {
+  SimulationResult r;
+  const Observation base = streamed({"run.duration=0.02"}).result.samples.back();
+  for (int n = 0; n < 1000; ++n) {
+    r.samples.push_back(base);
+    r.samples.back().time = 1e-3 * n;
+  }
+  StreamedHistories histories(10);
+  for (const Observation& o : r.samples) histories.add(o);
+  const HistoriesCsv texts = histories.finish(r);
+  EXPECT_EQ(texts.timeseries, timeseries_csv(r));
+  EXPECT_EQ(texts.patches, patches_csv(r));
 }
 
 TEST(StreamedHistories, ARunThatNeverFinishesLeavesNoThreadBehind) {

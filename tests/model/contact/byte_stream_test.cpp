@@ -64,6 +64,7 @@ TEST(ByteStream, CopiesOfAStoredArrayPointAtTheirOwnElements) {
   EXPECT_NE(a.data(), b.data());
   StoredArray<double> c = std::move(b);
   EXPECT_EQ(c[1], 2.0);
+  EXPECT_EQ(b.size(), 0u);  // NOLINT: moved from, and empty
   const double outside[] = {9.0};
   StoredArray<double> view = StoredArray<double>::in_place(outside, 1);
   StoredArray<double> d = view;

@@ -126,6 +126,34 @@ const PatchGeometry* tread_patch(const WheelPatches& w) {
   return nullptr;
 }
 
+// A side read back from its bytes finds the same patches, whether it uses the table where
+// it lies (the bytes kept) or copies it (bytes with nothing to keep them, gone at once).
+TEST(ElasticGeometry, ASideReadFromItsBytesFindsTheSamePatches) {
+  const WheelRailSide& built = baseline_side();
+  const std::string bytes = built.to_bytes();
+  const auto kept = WheelRailSide::from_bytes(SharedBytes::copy_of(bytes));
+  std::shared_ptr<const WheelRailSide> copied;
+  {
+    std::string transient = bytes;
+    copied = WheelRailSide::from_bytes(SharedBytes{transient, nullptr});
+    transient.assign(transient.size(), '\0');
+  }
+  ASSERT_TRUE(kept && copied);
+  for (double shift : {-8e-3, 0.0, 4e-3, 9e-3}) {
+    WheelPatches a, b, c;
+    ASSERT_EQ(built.find(shift, 2e-3, a), PatchSearch::ok) << shift;
+    ASSERT_EQ(kept->find(shift, 2e-3, b), PatchSearch::ok) << shift;
+    ASSERT_EQ(copied->find(shift, 2e-3, c), PatchSearch::ok) << shift;
+    ASSERT_EQ(a.count, b.count);
+    ASSERT_EQ(a.count, c.count);
+    for (int k = 0; k < a.count; ++k) {
+      EXPECT_EQ(a.patch[k].wheel_y, b.patch[k].wheel_y) << shift;
+      EXPECT_EQ(a.patch[k].wheel_y, c.patch[k].wheel_y) << shift;
+      EXPECT_EQ(a.patch[k].gap, c.patch[k].gap) << shift;
+    }
+  }
+}
+
 TEST(ElasticGeometry, TheBuiltInPairHasTwoPointContactFoundContinuously) {
   const WheelRailSide& side = baseline_side();
   const double dY = 1e-5;  // 0.01 mm
