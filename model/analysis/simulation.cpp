@@ -88,6 +88,12 @@ std::string describe(RunStatus s, const Workspace& ws, double t) {
   return m;
 }
 
+// An output sample joins the result, and is handed to the writer keeping pace with it.
+void keep_sample(const Observation& o, SimulationResult& r, const ObservationSink& output_samples) {
+  r.samples.push_back(o);
+  if (output_samples) output_samples(o);
+}
+
 // Samples the output grid points in (t0, t1] with `state_at`, stopping on failure.
 template <class StateAt>
 bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, StateAt state_at,
@@ -98,8 +104,7 @@ bool sample(const FreightCar& car, long& next, double dt, double t0, double t1, 
     if (t <= t0) continue;
     Observation o;
     if (!observe(car, t, state_at(std::min(t, t1)), ws, o)) return false;
-    r.samples.push_back(o);
-    if (output_samples) output_samples(o);
+    keep_sample(o, r, output_samples);
     if (sink) sink(o);
   }
 }
@@ -161,8 +166,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     fail(from_model(ws_obs.status), ws_obs, 0.0);
     return r;
   }
-  r.samples.push_back(o0);
-  if (output_samples) output_samples(o0);
+  keep_sample(o0, r, output_samples);
   if (sink) sink(o0);
   long next = 1;
   const double T = opt.duration, dt_out = opt.output_interval;
@@ -229,10 +233,7 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
         fail(from_model(ws_obs.status), ws_obs, t);
         break;
       }
-      if (end) {
-        r.samples.push_back(o);
-        if (output_samples) output_samples(o);
-      }
+      if (end) keep_sample(o, r, output_samples);
       if (sink) sink(o);
     }
   }

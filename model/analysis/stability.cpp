@@ -275,10 +275,12 @@ LeastStable least_stable_pair(const Eigen::MatrixXd& A, std::complex<double> val
   return p;
 }
 
-std::optional<LeastStable> least_stable_pair(const Eigen::MatrixXd& A) {
-  const std::optional<std::complex<double>> value = least_stable_value(A);
-  if (!value) return std::nullopt;
-  return least_stable_pair(A, *value);
+// The mode of m's least stable eigenvalue `value` (least_stable_value(m.A)).
+Mode least_stable_mode(const VehicleParams& params, const StateMatrix& m,
+                       const std::optional<std::complex<double>>& value) {
+  if (!value) throw std::runtime_error("least stable mode: the state matrix has no modes");
+  const LeastStable p = least_stable_pair(m.A, *value);
+  return describe_mode(p.value, p.right, dof_table(params), m.states);
 }
 
 }  // namespace
@@ -296,9 +298,7 @@ std::vector<Mode> modes(const FreightCar& car, const StateMatrix& m) {
 }
 
 Mode least_stable_mode(const VehicleParams& params, const StateMatrix& m) {
-  const std::optional<LeastStable> p = least_stable_pair(m.A);
-  if (!p) throw std::runtime_error("least stable mode: the state matrix has no modes");
-  return describe_mode(p->value, p->right, dof_table(params), m.states);
+  return least_stable_mode(params, m, least_stable_value(m.A));
 }
 
 SpeedDependentStateMatrix::SpeedDependentStateMatrix(const VehicleParams& params, const ContactTable& table,
@@ -381,9 +381,7 @@ LinearCriticalSpeed linear_critical_speed(const VehicleParams& params, const Con
   // The least stable mode of the state matrix Av, from its least stable eigenvalue (growth()
   // has it for the speed it last solved).
   auto mode_of = [&](const Eigen::MatrixXd& Av, const std::optional<std::complex<double>>& value) {
-    if (!value) throw std::runtime_error("least stable mode: the state matrix has no modes");
-    const LeastStable p = least_stable_pair(Av, *value);
-    return describe_mode(p.value, p.right, dof_table(params), A.states());
+    return least_stable_mode(params, StateMatrix{Av, A.states()}, value);
   };
   if (scan_modes)
     for (double v : speeds) r.scan.push_back({v, modes_at(v)});
