@@ -22,6 +22,7 @@ option(TRUCKOPT_BUILD_FUZZ "Build the libFuzzer harnesses (clang; the fuzz prese
 option(TRUCKOPT_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/archives_in_executables.cmake)
 
 # One target per folder; dependencies run one way: model <- objectives <- problems <- design.
 add_subdirectory(model)

@@ -80,8 +80,10 @@ add_library(truckopt_design
 )
 add_dependencies(truckopt_design truckopt_git_revision)
 target_include_directories(truckopt_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(truckopt_design PUBLIC truckopt_problems yaml-cpp CLI11::CLI11
-                      fmt::fmt nlohmann_json::nlohmann_json SQLite::SQLite3)
+truckopt_archive_in_executables(yaml yaml-cpp libyaml-cpp.a)
+truckopt_archive_in_executables(sqlite SQLite::SQLite3 libsqlite3.a)
+target_link_libraries(truckopt_design PUBLIC truckopt_problems ${yaml} CLI11::CLI11
+                      fmt::fmt nlohmann_json::nlohmann_json ${sqlite})
 target_compile_definitions(truckopt_design PRIVATE TRUCKOPT_VERSION="${PROJECT_VERSION}")
 
 add_executable(truckopt cli/main.cpp)
