@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/xattr.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,10 +14,26 @@
 namespace truckopt {
 namespace {
 
-// The pid the holder wrote, or "unknown" when it has not written it yet.
+// The holder's pid is kept in an extended attribute of the lock file where the file
+// system has them (ext4, xfs, btrfs, tmpfs), else as the file's content. Content makes the
+// release dearer: the last close of an unlinked file that holds data evicts its inode with
+// journal work, 0.15-0.5 ms of every run on ext4 (an attribute: 6 us; bench/README.md,
+// eighth pass).
+constexpr const char* kPidAttribute = "user.truckopt.pid";
+
+void record_holder(int fd) {
+  const std::string pid = std::to_string(::getpid());
+  if (::fsetxattr(fd, kPidAttribute, pid.data(), pid.size(), 0) == 0) return;
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
+    // The pid is only for the message; the lock holds without it.
+  }
+}
+
+// The pid the holder recorded, or "unknown" when it has not recorded it yet.
 std::string holder(int fd) {
   char buf[32] = {};
-  const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+  ssize_t n = ::fgetxattr(fd, kPidAttribute, buf, sizeof buf - 1);
+  if (n <= 0) n = ::pread(fd, buf, sizeof buf - 1, 0);
   std::string pid = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : "";
   while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
   return pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos ? "unknown" : pid;
@@ -40,10 +57,7 @@ RunFolderLock::RunFolderLock(const std::string& folder) : file_(folder + "/" + k
     struct stat held {}, named {};
     if (::fstat(fd, &held) == 0 && ::stat(file_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
         held.st_dev == named.st_dev) {
-      const std::string pid = std::to_string(::getpid()) + "\n";
-      if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
-        // The pid is only for the message; the lock holds without it.
-      }
+      record_holder(fd);
       fd_ = fd;
       return;
     }

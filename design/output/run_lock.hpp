@@ -2,7 +2,7 @@
 // (two resumes of the same optimisation would both append to its evaluations.db and
 // overwrite each other's summary). flock(2) on DIR/.truckopt.lock, held while the object
 // lives: the kernel releases it when the process dies, however it dies (kill -9 included),
-// so a killed run never leaves its folder locked. The file holds the holder's pid, for the
+// so a killed run never leaves its folder locked. The file records the holder's pid, for the
 // message; it is removed when the lock is released normally.
 #pragma once
 

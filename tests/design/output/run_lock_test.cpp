@@ -3,7 +3,9 @@
 #include "output/run_lock.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +37,20 @@ TEST(RunFolderLock, ASecondLockOfAHeldFolderIsRefusedNamingTheHolder) {
               folder + " is in use by another truckopt run (pid " + std::to_string(::getpid()) + ")");
   }
   EXPECT_FALSE(std::filesystem::exists(dir / kRunLockFile));  // released and removed
+  EXPECT_EQ(refusal(folder), "");
+}
+
+TEST(RunFolderLock, AHolderWhosePidIsTheFilesContentIsNamed) {
+  // Where the file system has no extended attributes, the holder writes its pid as content.
+  const testing::TempFolder dir;
+  const std::string folder = dir.path().string();
+  const std::string file = (dir / kRunLockFile).string();
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::pwrite(fd, "4242\n", 5, 0), 5);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  EXPECT_EQ(refusal(folder), folder + " is in use by another truckopt run (pid 4242)");
+  ::close(fd);
   EXPECT_EQ(refusal(folder), "");
 }
 
