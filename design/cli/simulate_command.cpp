@@ -58,11 +58,9 @@ int run_simulate(const SimulateArgs& args) {
     const SimulationResult& r = run.simulation;
     const CurvingSummary& s = run.curving;
     RunDirectory dir(args.out, "simulate");
+    histories.write_to(dir, r);  // the two histories, while this thread writes the rest
     dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
     dir.write("version.txt", tool_version() + "\n");
-    const HistoriesCsv texts = histories.finish(r);
-    dir.write("timeseries.csv", texts.timeseries);
-    dir.write("patches.csv", texts.patches);
     dir.write("summary.json", summary_json(c, r, s));
     if (!args.no_figures) write_figures(dir, c, r);
 
@@ -76,6 +74,7 @@ int run_simulate(const SimulateArgs& args) {
           "wear work {:9.1f} J\n",
           i + 1, w.peak_flange_force, 1000 * w.peak_angle_of_attack, w.peak_l_over_v, w.wear_work);
     }
+    histories.written();
     write_html_report(dir.path());
     std::cout << "  results in " << dir.path() << "\n";
     return r.status == RunStatus::ok ? 0 : 1;

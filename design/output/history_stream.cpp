@@ -44,6 +44,10 @@ void StreamedHistories::add(const Observation& o) {
 void StreamedHistories::format() {
   try {
     format_rows();
+    if (folder_) {
+      folder_->write("timeseries.csv", series_.take());
+      folder_->write("patches.csv", patches_.take());
+    }
   } catch (...) {  // out of memory: the run's thread must not wait for room any longer
     {
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -75,22 +79,40 @@ void StreamedHistories::format_rows() {
   }
 }
 
-void StreamedHistories::stop() {
-  if (!thread_) return;
+void StreamedHistories::end_run(std::optional<RunDirectory> dir) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     published_ = added_;
     finished_ = true;
+    folder_ = std::move(dir);
   }
   more_.notify_one();
+}
+
+void StreamedHistories::stop() {
+  if (!thread_) return;
+  if (!finished_) end_run(std::nullopt);  // finished_ is the run's thread's to set
+  written();
+}
+
+void StreamedHistories::written() {
+  if (!thread_) return;
   thread_->join();
   thread_.reset();
+  folder_.reset();  // and with it the copy's hold on the folder's lock
 }
 
 HistoriesCsv StreamedHistories::finish(const SimulationResult& r) {
   stop();
   if (added_ != r.samples.size()) return {timeseries_csv(r), patches_csv(r)};
   return {series_.take(), patches_.take()};
+}
+
+void StreamedHistories::write_to(const RunDirectory& dir, const SimulationResult& r) {
+  if (thread_ && added_ == r.samples.size()) return end_run(dir);
+  const HistoriesCsv texts = finish(r);
+  dir.write("timeseries.csv", texts.timeseries);
+  dir.write("patches.csv", texts.patches);
 }
 
 }  // namespace truckopt

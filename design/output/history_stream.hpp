@@ -2,7 +2,8 @@
 // a default curve entry's 5.5 ms of formatting hidden behind its 10 ms of simulation.
 // The simulation hands over each output sample as it is made (simulate's
 // `output_samples`), into a ring of a few dozen; the side thread formats them in batches
-// and the texts are ready shortly after the run ends.
+// and the texts are ready shortly after the run ends, or written to the run's folder from
+// the side thread while the caller writes the rest.
 #pragma once
 
 #include <condition_variable>
@@ -14,6 +15,7 @@
 
 #include "analysis/simulation.hpp"
 #include "output/csv_text.hpp"
+#include "output/run_directory.hpp"
 #include "output/side_thread.hpp"
 
 namespace truckopt {
@@ -37,10 +39,16 @@ class StreamedHistories {
   // The texts of `r`'s samples: those handed over, when they are r's (else, which the
   // simulation never gives, formatted afresh from r).
   HistoriesCsv finish(const SimulationResult& r);
+  // The same texts written to `dir` (a copy, holding its lock) as timeseries.csv and
+  // patches.csv, by the side thread while the caller goes on (writing 1.7 MB took a default
+  // curve entry 0.4 ms); written() returns when they are and rethrows what failed.
+  void write_to(const RunDirectory& dir, const SimulationResult& r);
+  void written();
 
  private:
   void format();       // the side thread's work
   void format_rows();  // its rows, until stop
+  void end_run(std::optional<RunDirectory> dir);  // no more samples; the texts go to dir, if any
   void stop();
 
   static constexpr std::size_t kBatch = 16;         // samples a wake-up: 40 wake-ups, not 600
@@ -54,6 +62,7 @@ class StreamedHistories {
   std::size_t formatted_ = 0;      // under mutex_: samples formatted (their slots free again)
   bool finished_ = false;          // under mutex_
   bool broken_ = false;            // under mutex_: the side thread failed
+  std::optional<RunDirectory> folder_;  // set with finished_: where the side thread writes
   CsvText series_, patches_;       // the side thread's only, until it has ended
   std::optional<SideThread> thread_;
 };

@@ -10,6 +10,7 @@
 #include "curving.hpp"
 #include "output/report.hpp"
 #include "support/cases.hpp"
+#include "support/files.hpp"
 
 namespace truckopt {
 namespace {
@@ -70,6 +71,37 @@ TEST(StreamedHistories, ARingOfSamplesWaitsForTheSideThread) {
   const HistoriesCsv texts = histories.finish(r);
   EXPECT_EQ(texts.timeseries, timeseries_csv(r));
   EXPECT_EQ(texts.patches, patches_csv(r));
+}
+
+// Written to a run folder by the side thread: the same texts, as its two files.
+TEST(StreamedHistories, AreWrittenToTheRunsFolderFromTheSideThread) {
+  const CurveEntryCase c = testing::catalog_case("baseline", {"run.duration=0.3"});
+  const FreightCar car = c.make_car();
+  Workspace ws = car.make_workspace();
+  StreamedHistories histories(sample_capacity(c.simulation));
+  const CurvingRun run =
+      run_curving(car, car.centred_equilibrium(ws), c.simulation, [&](const Observation& o) { histories.add(o); });
+  const testing::TempFolder dir;
+  {
+    const RunDirectory folder((dir / "run").string(), "test");
+    histories.write_to(folder, run.simulation);
+  }  // the side thread holds a copy of the folder, and with it the folder's lock
+  histories.written();
+  EXPECT_EQ(testing::read_text(dir / "run" / "timeseries.csv"), timeseries_csv(run.simulation));
+  EXPECT_EQ(testing::read_text(dir / "run" / "patches.csv"), patches_csv(run.simulation));
+}
+
+// A result whose samples were not the ones handed over is written from the result.
+TEST(StreamedHistories, AnotherResultIsWrittenFromItsSamples) {
+  const SimulationResult r = streamed({"run.duration=0.05"}).result;
+  StreamedHistories histories(10);
+  histories.add(r.samples.front());
+  const testing::TempFolder dir;
+  const RunDirectory folder((dir / "run").string(), "test");
+  histories.write_to(folder, r);
+  histories.written();
+  EXPECT_EQ(testing::read_text(dir / "run" / "timeseries.csv"), timeseries_csv(r));
+  EXPECT_EQ(testing::read_text(dir / "run" / "patches.csv"), patches_csv(r));
 }
 
 TEST(StreamedHistories, ARunThatNeverFinishesLeavesNoThreadBehind) {
