@@ -11,6 +11,7 @@
 #include "input/case_writer.hpp"
 #include "curving.hpp"
 #include "output/history_stream.hpp"
+#include "output/side_thread.hpp"
 #include "output/report.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
@@ -52,15 +53,20 @@ int run_simulate(const SimulateArgs& args) {
       Workspace ws = car.make_workspace();
       c.initial = car.centred_equilibrium(ws);
     }
+    // The folder before the run, as the other commands make theirs: one in use is refused
+    // before the run, not after it. What only the case decides is written while it runs.
+    RunDirectory dir(args.out, "simulate");
+    SideThread configuration([&] {
+      dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
+      dir.write("version.txt", tool_version() + "\n");
+    });
     StreamedHistories histories(sample_capacity(c.simulation));
     const CurvingRun run =
         run_curving(car, *c.initial, c.simulation, [&](const Observation& o) { histories.add(o); });
     const SimulationResult& r = run.simulation;
     const CurvingSummary& s = run.curving;
-    RunDirectory dir(args.out, "simulate");
+    configuration.join();
     histories.write_to(dir, r);  // the two histories, while this thread writes the rest
-    dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
-    dir.write("version.txt", tool_version() + "\n");
     dir.write("summary.json", summary_json(c, r, s));
     if (!args.no_figures) write_figures(dir, c, r);
 
