@@ -1,8 +1,9 @@
 # Executables link the archive of a library that Debian ships both ways, shared objects
 # (the Python module) its shared library. Each shared library a process loads costs its
-# start and exit page faults of their own, about 10 us each on a virtual machine: SUNDIALS,
-# yaml-cpp and SQLite as archives take 0.7 ms off every `truckopt simulate` (bench/README.md,
-# eighth pass). Where no archive is installed, every target links the shared library.
+# mapping, relocations and page faults of its own at every start: SUNDIALS, yaml-cpp and
+# SQLite as archives took 0.85 ms off the start of every `truckopt` process on a virtual
+# machine (bench/README.md, eighth pass). Where no archive is installed, every target links
+# the shared library.
 #
 # truckopt_archive_in_executables(<out-var> <shared library or target> <archive file name>)
 function(truckopt_archive_in_executables out shared archive)

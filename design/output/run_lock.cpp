@@ -17,7 +17,7 @@ namespace {
 // The holder's pid is kept in an extended attribute of the lock file where the file
 // system has them (ext4, xfs, btrfs, tmpfs), else as the file's content. Content makes the
 // release dearer: the last close of an unlinked file that holds data evicts its inode with
-// journal work, 0.15-0.5 ms of every run on ext4 (an attribute: 6 us; bench/README.md,
+// journal work, 0.15-0.55 ms of every run on ext4 (an attribute: 6 us; bench/README.md,
 // eighth pass).
 constexpr const char* kPidAttribute = "user.truckopt.pid";
 
