@@ -60,13 +60,13 @@ int run_simulate(const SimulateArgs& args) {
       dir.write("config.resolved.yaml", resolved_yaml(c, dir.path()));
       dir.write("version.txt", tool_version() + "\n");
     });
-    StreamedHistories histories(sample_capacity(c.simulation));
+    StreamedHistories histories(dir);
     const CurvingRun run =
         run_curving(car, *c.initial, c.simulation, [&](const Observation& o) { histories.add(o); });
     const SimulationResult& r = run.simulation;
     const CurvingSummary& s = run.curving;
     configuration.join();
-    histories.write_to(dir, r);  // the two histories, while this thread writes the rest
+    histories.write(r);  // the rest of the two histories, while this thread writes the summary
     dir.write("summary.json", summary_json(c, r, s));
     if (!args.no_figures) write_figures(dir, c, r);
 

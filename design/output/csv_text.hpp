@@ -36,6 +36,10 @@ class CsvText {
     row_started_ = false;
   }
   std::string take() { return std::move(text_); }
+  void reserve(std::size_t size) { text_.reserve(size); }
+  // Between rows: the text so far, and dropping it (the room stays).
+  std::string_view text() const { return text_; }
+  void clear() { text_.clear(); }
 
  private:
   void separate() {

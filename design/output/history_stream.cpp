@@ -1,25 +1,27 @@
 #include "output/history_stream.hpp"
 
+#include <utility>
+
 #include "output/history_rows.hpp"
 #include "output/report.hpp"
 
 namespace truckopt {
 
-StreamedHistories::StreamedHistories(std::size_t samples)
-    : ring_(kRing),
-      series_(timeseries_text(samples)),
-      patches_(patches_text(samples * kPatchRowsPerSample / 2)) {
+StreamedHistories::StreamedHistories(RunDirectory folder)
+    : folder_(std::move(folder)), ring_(kRing), series_(timeseries_text(0)), patches_(patches_text(0)) {
   // Texts and ring are allocated here, on the caller's thread, in its heap: the side thread
-  // allocates only if a text outgrows its room (its own arena would be fresh 4 kB pages).
-  // One and a half patches a wheel are given room (the elastic baseline has 1.2): a text
-  // that outgrows it is copied once.
+  // allocates only if a batch outgrows a text's room (its own arena would be fresh 4 kB pages).
+  series_.reserve(2 * kSpill);
+  patches_.reserve(2 * kSpill);
   thread_.emplace([this] { format(); });
 }
 
 StreamedHistories::~StreamedHistories() {
+  if (!thread_) return;
+  if (!finished_) end_run(false);  // finished_ is the run's thread's to set
   try {
-    stop();
-  } catch (...) {  // the side thread's failure (out of memory): finish was not reached
+    written();
+  } catch (...) {  // the side thread's failure (out of memory, a full disk): write was not reached
   }
 }
 
@@ -29,7 +31,7 @@ void StreamedHistories::add(const Observation& o) {
     published_ = added_;
     more_.notify_one();
     room_.wait(lock, [&] { return formatted_ + kRing > added_ || broken_; });
-    if (broken_) return;  // finish reports the side thread's failure
+    if (broken_) return;  // written() reports the side thread's failure
     room_until_ = formatted_ + kRing;
   }
   ring_[added_ % kRing] = o;
@@ -43,26 +45,32 @@ void StreamedHistories::add(const Observation& o) {
 
 void StreamedHistories::format() {
   try {
-    format_rows();
-    if (folder_) {
-      folder_->write("timeseries.csv", series_.take());
-      folder_->write("patches.csv", patches_.take());
+    series_file_.emplace(folder_, "timeseries.csv");
+    patches_file_.emplace(folder_, "patches.csv");
+    if (format_rows()) {
+      spill(true);
+      series_file_->commit();
+      patches_file_->commit();
     }
-  } catch (...) {  // out of memory: the run's thread must not wait for room any longer
+    series_file_.reset();  // a file not put in place is removed
+    patches_file_.reset();
+  } catch (...) {  // the run's thread must not wait for room any longer
+    series_file_.reset();
+    patches_file_.reset();
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       broken_ = true;
     }
     room_.notify_one();
-    throw;  // to finish, through SideThread::join
+    throw;  // to written(), through SideThread::join
   }
 }
 
-void StreamedHistories::format_rows() {
+bool StreamedHistories::format_rows() {
   std::size_t done = 0;
   for (;;) {
     std::size_t ready = 0;
-    bool finished = false;
+    bool finished = false, keep = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       formatted_ = done;
@@ -70,49 +78,47 @@ void StreamedHistories::format_rows() {
       more_.wait(lock, [&] { return published_ > done || finished_; });
       ready = published_;
       finished = finished_;
+      keep = keep_;
     }
     for (; done < ready; ++done) {
       add_timeseries_row(ring_[done % kRing], series_);
       add_patches_rows(ring_[done % kRing], patches_);
     }
-    if (finished) return;
+    if (finished) return keep;
+    spill(false);
   }
 }
 
-void StreamedHistories::end_run(std::optional<RunDirectory> dir) {
+void StreamedHistories::spill(bool all) {
+  for (auto [text, file] : {std::pair{&series_, &*series_file_}, std::pair{&patches_, &*patches_file_}}) {
+    if (!all && text->text().size() < kSpill) continue;
+    file->append(text->text());
+    text->clear();
+  }
+}
+
+void StreamedHistories::end_run(bool keep) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     published_ = added_;
     finished_ = true;
-    folder_ = std::move(dir);
+    keep_ = keep;
   }
   more_.notify_one();
 }
 
-void StreamedHistories::stop() {
-  if (!thread_) return;
-  if (!finished_) end_run(std::nullopt);  // finished_ is the run's thread's to set
+void StreamedHistories::write(const SimulationResult& r) {
+  if (added_ == r.samples.size()) return end_run(true);
+  end_run(false);
   written();
+  folder_.write("timeseries.csv", timeseries_csv(r));
+  folder_.write("patches.csv", patches_csv(r));
 }
 
 void StreamedHistories::written() {
   if (!thread_) return;
   thread_->join();
   thread_.reset();
-  folder_.reset();  // and with it the copy's hold on the folder's lock
-}
-
-HistoriesCsv StreamedHistories::finish(const SimulationResult& r) {
-  stop();
-  if (added_ != r.samples.size()) return {timeseries_csv(r), patches_csv(r)};
-  return {series_.take(), patches_.take()};
-}
-
-void StreamedHistories::write_to(const RunDirectory& dir, const SimulationResult& r) {
-  if (thread_ && added_ == r.samples.size()) return end_run(dir);
-  const HistoriesCsv texts = finish(r);
-  dir.write("timeseries.csv", texts.timeseries);
-  dir.write("patches.csv", texts.patches);
 }
 
 }  // namespace truckopt

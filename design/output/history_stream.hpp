@@ -1,16 +1,15 @@
-// A run's two time histories formatted while it goes on, on a side thread (SideThread):
-// a default curve entry's 5.5 ms of formatting hidden behind its 10 ms of simulation.
-// The simulation hands over each output sample as it is made (simulate's
-// `output_samples`), into a ring of a few dozen; the side thread formats them in batches
-// and the texts are ready shortly after the run ends, or written to the run's folder from
-// the side thread while the caller writes the rest.
+// A run's two time histories formatted and written into its folder while it goes on, on a
+// side thread (SideThread): a default curve entry's 5.5 ms of formatting and 0.4 ms of
+// writing hidden behind its 10 ms of simulation. The simulation hands over each output
+// sample as it is made (simulate's `output_samples`), into a ring of a few dozen; the side
+// thread formats them in batches and appends the text to timeseries.csv.part and
+// patches.csv.part as it grows, and puts the files in place when the run has ended.
 #pragma once
 
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "analysis/simulation.hpp"
@@ -20,39 +19,34 @@
 
 namespace truckopt {
 
-struct HistoriesCsv {
-  std::string timeseries, patches;  // timeseries_csv's and patches_csv's text
-};
-
 class StreamedHistories {
  public:
-  // For a run of about `samples` output samples (sample_capacity of its options): the
-  // room its texts are given at the start.
-  explicit StreamedHistories(std::size_t samples);
+  // Into `folder` (a copy, holding its lock until written() returns).
+  explicit StreamedHistories(RunDirectory folder);
   StreamedHistories(const StreamedHistories&) = delete;
   StreamedHistories& operator=(const StreamedHistories&) = delete;
-  ~StreamedHistories();
+  ~StreamedHistories();  // files not yet put in place are removed
 
   // On the run's thread: the next output sample (it waits while the side thread is a
   // ring's worth of samples behind).
   void add(const Observation& o);
-  // The texts of `r`'s samples: those handed over, when they are r's (else, which the
-  // simulation never gives, formatted afresh from r).
-  HistoriesCsv finish(const SimulationResult& r);
-  // The same texts written to `dir` (a copy, holding its lock) as timeseries.csv and
-  // patches.csv, by the side thread while the caller goes on (writing 1.7 MB took a default
-  // curve entry 0.4 ms); written() returns when they are and rethrows what failed.
-  void write_to(const RunDirectory& dir, const SimulationResult& r);
+  // The run `r` has ended: the side thread writes the rest and puts timeseries.csv and
+  // patches.csv in place while the caller goes on; written() returns when it has, and
+  // rethrows what failed. A result whose samples are not the ones handed over (which the
+  // simulation never gives) is written afresh from its samples.
+  void write(const SimulationResult& r);
   void written();
 
  private:
   void format();       // the side thread's work
-  void format_rows();  // its rows, until stop
-  void end_run(std::optional<RunDirectory> dir);  // no more samples; the texts go to dir, if any
-  void stop();
+  bool format_rows();  // its rows, until the run has ended; whether to keep the files
+  void end_run(bool keep);
+  void spill(bool all);  // appends the texts to the files: all of them, or once they are long
 
   static constexpr std::size_t kBatch = 16;         // samples a wake-up: 40 wake-ups, not 600
   static constexpr std::size_t kRing = 8 * kBatch;  // samples held: 0.4 MB, whatever the run
+  static constexpr std::size_t kSpill = 256u << 10; // bytes of a text appended at a time
+  RunDirectory folder_;
   std::vector<Observation> ring_;  // sample n in slot n % kRing, from n's add until formatted
   std::size_t added_ = 0;          // the run's thread only
   std::size_t room_until_ = kRing; // added_ may grow to this before the run's thread asks again
@@ -60,10 +54,12 @@ class StreamedHistories {
   std::condition_variable more_, room_;
   std::size_t published_ = 0;      // under mutex_: samples the side thread may format
   std::size_t formatted_ = 0;      // under mutex_: samples formatted (their slots free again)
-  bool finished_ = false;          // under mutex_
+  bool finished_ = false;          // under mutex_: no more samples
+  bool keep_ = false;              // under mutex_, set with finished_: put the files in place
   bool broken_ = false;            // under mutex_: the side thread failed
-  std::optional<RunDirectory> folder_;  // set with finished_: where the side thread writes
-  CsvText series_, patches_;       // the side thread's only, until it has ended
+  // The side thread's only, until it has ended: the texts not yet appended, and the files.
+  CsvText series_, patches_;
+  std::optional<PendingFile> series_file_, patches_file_;
   std::optional<SideThread> thread_;
 };
 

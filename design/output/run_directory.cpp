@@ -1,13 +1,19 @@
 #include "output/run_directory.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 #include "input/config_error.hpp"
 #include "input/input_notes.hpp"
@@ -81,21 +87,42 @@ RunDirectory::RunDirectory(const std::string& path, const std::string& label, Fo
 }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {
-  const std::string final_name = file(name);
-  const std::string tmp = final_name + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(tmp + ": write failed");
-    }
+  PendingFile out(*this, name);
+  out.append(content);
+  out.commit();
+}
+
+PendingFile::PendingFile(const RunDirectory& dir, const std::string& name)
+    : final_name_(dir.file(name)), part_name_(final_name_ + ".part") {
+  fd_ = ::open(part_name_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw std::runtime_error(part_name_ + ": cannot write: " + std::strerror(errno));
+}
+
+PendingFile::~PendingFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(part_name_.c_str());
+}
+
+void PendingFile::append(std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error(part_name_ + ": write failed: " + std::strerror(errno));
+    bytes.remove_prefix(static_cast<std::size_t>(n));
   }
-  if (std::rename(tmp.c_str(), final_name.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(final_name + ": cannot rename into place");
+}
+
+void PendingFile::commit() {
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(part_name_.c_str());
+    throw std::runtime_error(part_name_ + ": write failed: " + std::strerror(err));
+  }
+  if (std::rename(part_name_.c_str(), final_name_.c_str()) != 0) {
+    ::unlink(part_name_.c_str());
+    throw std::runtime_error(final_name_ + ": cannot rename into place");
   }
 }
 

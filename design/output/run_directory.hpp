@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace truckopt {
@@ -41,6 +42,25 @@ class RunDirectory {
  private:
   std::string path_;
   std::shared_ptr<const RunFolderLock> lock_;
+};
+
+// A file of a run written in pieces: to NAME.part in the folder, put in place under its
+// name by commit(). One never committed is removed, so that no file of a run is ever under
+// its name half-written. Throws std::runtime_error naming the file when it cannot be
+// written.
+class PendingFile {
+ public:
+  PendingFile(const RunDirectory& dir, const std::string& name);
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+  ~PendingFile();
+
+  void append(std::string_view bytes);
+  void commit();
+
+ private:
+  std::string final_name_, part_name_;
+  int fd_ = -1;
 };
 
 // The version and git revision this binary was built from.

@@ -1,11 +1,12 @@
-// Tests of design/output/history_stream.cpp: the histories formatted while the run goes
-// on are the texts timeseries_csv and patches_csv give after it, whatever the run's length
-// and however far the side thread falls behind.
+// Tests of design/output/history_stream.cpp: the histories formatted and written while the
+// run goes on are the texts timeseries_csv and patches_csv give after it, whatever the
+// run's length and however far the side thread falls behind.
 #include "output/history_stream.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "curving.hpp"
 #include "output/report.hpp"
@@ -15,100 +16,98 @@
 namespace truckopt {
 namespace {
 
+namespace fs = std::filesystem;
+
+// The baseline (with `overrides`) streamed into dir/run; the result, and whether either
+// file was under its name before the run's end was announced.
 struct StreamedRun {
   SimulationResult result;
-  HistoriesCsv texts;
+  bool in_place_early = false;
 };
 
-// `room`: the share of the run's samples the stream is made for.
-StreamedRun streamed(const std::vector<std::string>& overrides, double room = 1.0) {
+StreamedRun streamed(const testing::TempFolder& dir, const std::vector<std::string>& overrides) {
   const CurveEntryCase c = testing::catalog_case("baseline", overrides);
   const FreightCar car = c.make_car();
   Workspace ws = car.make_workspace();
-  StreamedHistories histories(static_cast<std::size_t>(room * static_cast<double>(sample_capacity(c.simulation))));
+  StreamedHistories histories(RunDirectory((dir / "run").string(), "test"));
   CurvingRun run =
       run_curving(car, car.centred_equilibrium(ws), c.simulation, [&](const Observation& o) { histories.add(o); });
-  StreamedRun out{std::move(run.simulation), {}};
-  out.texts = histories.finish(out.result);
+  StreamedRun out{std::move(run.simulation),
+                  fs::exists(dir / "run" / "timeseries.csv") || fs::exists(dir / "run" / "patches.csv")};
+  histories.write(out.result);
+  histories.written();
   return out;
 }
 
-TEST(StreamedHistories, AreTheTextsWrittenAfterTheRun) {
-  const StreamedRun run = streamed({});
+void expect_files_of(const testing::TempFolder& dir, const SimulationResult& r) {
+  EXPECT_EQ(testing::read_text(dir / "run" / "timeseries.csv"), timeseries_csv(r));
+  EXPECT_EQ(testing::read_text(dir / "run" / "patches.csv"), patches_csv(r));
+  EXPECT_FALSE(fs::exists(dir / "run" / "timeseries.csv.part"));
+  EXPECT_FALSE(fs::exists(dir / "run" / "patches.csv.part"));
+}
+
+TEST(StreamedHistories, AreTheRunsFilesWrittenAsItGoes) {
+  // 601 samples, 1.7 MB: appended to the files in pieces of a quarter megabyte.
+  const testing::TempFolder dir;
+  const StreamedRun run = streamed(dir, {});
   ASSERT_EQ(run.result.status, RunStatus::ok);
-  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
-  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+  EXPECT_FALSE(run.in_place_early);
+  expect_files_of(dir, run.result);
   // Two-point flange contact: more patch rows than wheel rows.
-  EXPECT_GT(std::count(run.texts.patches.begin(), run.texts.patches.end(), '\n'),
-            static_cast<long>(run.result.samples.size() * 8));
+  const std::string patches = testing::read_text(dir / "run" / "patches.csv");
+  EXPECT_GT(std::count(patches.begin(), patches.end(), '\n'), static_cast<long>(run.result.samples.size() * 8));
 }
 
 TEST(StreamedHistories, AShortRunsToo) {
   // 38 samples (10 ms apart, and the end): not a whole number of the stream's batches.
-  const StreamedRun run = streamed({"run.duration=0.365"});
+  const testing::TempFolder dir;
+  const StreamedRun run = streamed(dir, {"run.duration=0.365"});
   ASSERT_EQ(run.result.samples.size(), 38u);
-  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
-  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
-}
-
-TEST(StreamedHistories, TextsOutgrowingTheirRoomGrow) {
-  const StreamedRun run = streamed({"run.duration=0.5"}, 0.2);
-  EXPECT_EQ(run.texts.timeseries, timeseries_csv(run.result));
-  EXPECT_EQ(run.texts.patches, patches_csv(run.result));
+  expect_files_of(dir, run.result);
 }
 
 // Samples handed over faster than they are formatted: the run's thread waits for room in
 // the ring (128 samples), and every sample is written once, in order.
 TEST(StreamedHistories, ARingOfSamplesWaitsForTheSideThread) {
   SimulationResult r;
-  const Observation base = streamed({"run.duration=0.02"}).result.samples.back();
-  for (int n = 0; n < 1000; ++n) {
-    r.samples.push_back(base);
-    r.samples.back().time = 1e-3 * n;
+  {
+    const testing::TempFolder scratch;
+    const Observation base = streamed(scratch, {"run.duration=0.02"}).result.samples.back();
+    for (int n = 0; n < 1000; ++n) {
+      r.samples.push_back(base);
+      r.samples.back().time = 1e-3 * n;
+    }
   }
-  StreamedHistories histories(10);
+  const testing::TempFolder dir;
+  StreamedHistories histories(RunDirectory((dir / "run").string(), "test"));
   for (const Observation& o : r.samples) histories.add(o);
-  const HistoriesCsv texts = histories.finish(r);
-  EXPECT_EQ(texts.timeseries, timeseries_csv(r));
-  EXPECT_EQ(texts.patches, patches_csv(r));
+  histories.write(r);
+  histories.written();
+  expect_files_of(dir, r);
 }
 
-// Written to a run folder by the side thread: the same texts, as its two files.
-TEST(StreamedHistories, AreWrittenToTheRunsFolderFromTheSideThread) {
-  const CurveEntryCase c = testing::catalog_case("baseline", {"run.duration=0.3"});
-  const FreightCar car = c.make_car();
-  Workspace ws = car.make_workspace();
-  StreamedHistories histories(sample_capacity(c.simulation));
-  const CurvingRun run =
-      run_curving(car, car.centred_equilibrium(ws), c.simulation, [&](const Observation& o) { histories.add(o); });
+// A result whose samples were not the ones handed over is written from its samples.
+TEST(StreamedHistories, AnotherResultIsWrittenFromItsSamples) {
+  const testing::TempFolder scratch;
+  const SimulationResult r = streamed(scratch, {"run.duration=0.05"}).result;
+  const testing::TempFolder dir;
+  StreamedHistories histories(RunDirectory((dir / "run").string(), "test"));
+  histories.add(r.samples.front());
+  histories.write(r);
+  histories.written();
+  expect_files_of(dir, r);
+}
+
+TEST(StreamedHistories, ARunThatNeverEndsLeavesNoThreadAndNoFileBehind) {
   const testing::TempFolder dir;
   {
-    const RunDirectory folder((dir / "run").string(), "test");
-    histories.write_to(folder, run.simulation);
-  }  // the side thread holds a copy of the folder, and with it the folder's lock
-  histories.written();
-  EXPECT_EQ(testing::read_text(dir / "run" / "timeseries.csv"), timeseries_csv(run.simulation));
-  EXPECT_EQ(testing::read_text(dir / "run" / "patches.csv"), patches_csv(run.simulation));
+    StreamedHistories histories(RunDirectory((dir / "run").string(), "test"));
+    Observation o;
+    for (int n = 0; n < 40; ++n) histories.add(o);
+  }  // the destructor stops and joins the side thread: a hang or a crash fails the test
+  for (const char* name : {"timeseries.csv", "patches.csv", "timeseries.csv.part", "patches.csv.part"})
+    EXPECT_FALSE(fs::exists(dir / "run" / name)) << name;
 }
-
-// A result whose samples were not the ones handed over is written from the result.
-TEST(StreamedHistories, AnotherResultIsWrittenFromItsSamples) {
-  const SimulationResult r = streamed({"run.duration=0.05"}).result;
-  StreamedHistories histories(10);
-  histories.add(r.samples.front());
-  const testing::TempFolder dir;
-  const RunDirectory folder((dir / "run").string(), "test");
-  histories.write_to(folder, r);
-  histories.written();
-  EXPECT_EQ(testing::read_text(dir / "run" / "timeseries.csv"), timeseries_csv(r));
-  EXPECT_EQ(testing::read_text(dir / "run" / "patches.csv"), patches_csv(r));
-}
-
-TEST(StreamedHistories, ARunThatNeverFinishesLeavesNoThreadBehind) {
-  StreamedHistories histories(10);
-  Observation o;
-  histories.add(o);
-}  // the destructor stops and joins the side thread: a hang or a crash fails the test
 
 }  // namespace
 }  // namespace truckopt
