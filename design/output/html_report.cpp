@@ -163,10 +163,25 @@ std::string html_escape(const std::string& s) {
 bool write_html_report(const std::string& run_dir) {
   try {
     const fs::path dir(run_dir);
+    // The folder is listed once, and the files looked for among its entries: each question
+    // to the file system is a system call of about 25 us on a virtual machine.
+    std::vector<fs::path> files;
+    // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
+    // own transient files, gone when the run closes the database, and so is the folder's
+    // lock (run_lock.hpp) and its marker (run_directory.hpp) are the folder's: not the run's files.
+    const auto transient = [](const fs::path& f) {
+      const std::string name = f.filename().string();
+      const std::string tail = name.size() > 4 ? name.substr(name.size() - 4) : "";
+      return name == kRunLockFile || name == kRunMarkerFile || tail == "-wal" || tail == "-shm";
+    };
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    const auto listed = [&](const char* name) { return std::binary_search(files.begin(), files.end(), dir / name); };
     // The run's numbers: summary.json, or a calibration's fit.json, or synth.json.
     fs::path summary_path;
     for (const char* name : {"summary.json", "fit.json", "synth.json"})
-      if (summary_path.empty() && fs::exists(dir / name)) summary_path = dir / name;
+      if (summary_path.empty() && listed(name)) summary_path = dir / name;
     if (summary_path.empty()) {
       std::cerr << "truckopt: " << run_dir << ": no summary.json (or fit.json, synth.json), no report\n";
       return false;
@@ -197,20 +212,8 @@ bool write_html_report(const std::string& run_dir) {
       if (v.is_array() && !v.empty() && v[0].is_object()) h += "<h3>" + html_escape(k) + "</h3>\n" + object_table(v);
     h += "</details>\n";
 
-    std::vector<fs::path> files;
-    // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
-    // own transient files, gone when the run closes the database, and so is the folder's
-    // lock (run_lock.hpp) and its marker (run_directory.hpp) are the folder's: not the run's files.
-    const auto transient = [](const fs::path& f) {
-      const std::string name = f.filename().string();
-      const std::string tail = name.size() > 4 ? name.substr(name.size() - 4) : "";
-      return name == kRunLockFile || name == kRunMarkerFile || tail == "-wal" || tail == "-shm";
-    };
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.is_regular_file() && !transient(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
     for (const char* table : {"compare.csv", "points.csv", "front.csv", "generations.csv"})
-      if (fs::exists(dir / table))
+      if (listed(table))
         h += "<h2>" + std::string(table) + "</h2>\n" + csv_table(read_file(dir / table), 60);
 
     h += "<h2>Figures</h2>\n";
