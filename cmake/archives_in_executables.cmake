@@ -2,16 +2,42 @@
 # (the Python module) its shared library. Each shared library a process loads costs its
 # mapping, relocations and page faults of its own at every start: SUNDIALS, yaml-cpp and
 # SQLite as archives took 0.85 ms off the start of every `truckopt` process on a virtual
-# machine (bench/README.md, eighth pass). Where no archive is installed, every target links
-# the shared library.
-#
-# truckopt_archive_in_executables(<out-var> <shared library or target> <archive file name>)
+# machine (bench/README.md, eighth pass). Only an archive beside the shared library is
+# taken (never another installation's); where there is none, or with the option off (for an
+# archive built without -fPIC/-fPIE, which a PIE executable cannot link), every target
+# links the shared library.
+option(TRUCKOPT_ARCHIVES_IN_EXECUTABLES "Executables link SUNDIALS, yaml-cpp and SQLite from their archives" ON)
+find_package(Threads REQUIRED)
+
+# truckopt_archive_in_executables(<out-var> <shared library file or imported target> <archive file name>)
 function(truckopt_archive_in_executables out shared archive)
-  string(MAKE_C_IDENTIFIER "TRUCKOPT_ARCHIVE_${archive}" found)
-  find_library(${found} NAMES ${archive})
-  if(${found})
-    set(${out} "$<IF:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>,${${found}},${shared}>" PARENT_SCOPE)
-  else()
-    set(${out} "${shared}" PARENT_SCOPE)
+  set(${out} "${shared}" PARENT_SCOPE)
+  if(NOT TRUCKOPT_ARCHIVES_IN_EXECUTABLES)
+    return()
   endif()
+  set(library "${shared}")
+  if(TARGET ${shared})
+    get_target_property(library ${shared} LOCATION)
+  endif()
+  get_filename_component(folder "${library}" DIRECTORY)
+  string(MAKE_C_IDENTIFIER "TRUCKOPT_ARCHIVE_${archive}" found)
+  find_library(${found} NAMES ${archive} HINTS "${folder}" NO_DEFAULT_PATH)
+  if(NOT ${found})
+    return()
+  endif()
+  # An imported target, so that executables keep what the shared one gave them (its include
+  # directories), and get what an archive needs besides (the shared library's own links).
+  string(MAKE_C_IDENTIFIER "truckopt_archive_${archive}" target)
+  if(NOT TARGET ${target})
+    add_library(${target} STATIC IMPORTED GLOBAL)
+    set_target_properties(${target} PROPERTIES IMPORTED_LOCATION "${${found}}"
+                          INTERFACE_LINK_LIBRARIES "Threads::Threads;${CMAKE_DL_LIBS};m")
+    if(TARGET ${shared})
+      get_target_property(includes ${shared} INTERFACE_INCLUDE_DIRECTORIES)
+      if(includes)
+        set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${includes}")
+      endif()
+    endif()
+  endif()
+  set(${out} "$<IF:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>,${target},${shared}>" PARENT_SCOPE)
 endfunction()

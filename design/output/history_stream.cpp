@@ -45,14 +45,14 @@ void StreamedHistories::add(const Observation& o) {
 
 void StreamedHistories::format() {
   try {
-    series_file_.emplace(folder_, "timeseries.csv");
-    patches_file_.emplace(folder_, "patches.csv");
+    series_file_.emplace(folder_.file("timeseries.csv"));
+    patches_file_.emplace(folder_.file("patches.csv"));
     if (format_rows()) {
       spill(true);
       series_file_->commit();
       patches_file_->commit();
     }
-    series_file_.reset();  // a file not put in place is removed
+    series_file_.reset();  // a file not put in place is discarded
     patches_file_.reset();
   } catch (...) {  // the run's thread must not wait for room any longer
     series_file_.reset();
@@ -80,6 +80,7 @@ bool StreamedHistories::format_rows() {
       finished = finished_;
       keep = keep_;
     }
+    if (finished && !keep) return false;  // the files are dropped: their rest is not needed
     for (; done < ready; ++done) {
       add_timeseries_row(ring_[done % kRing], series_);
       add_patches_rows(ring_[done % kRing], patches_);

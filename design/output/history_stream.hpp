@@ -2,8 +2,8 @@
 // side thread (SideThread): a default curve entry's 5.5 ms of formatting and 0.4 ms of
 // writing hidden behind its 10 ms of simulation. The simulation hands over each output
 // sample as it is made (simulate's `output_samples`), into a ring of a few dozen; the side
-// thread formats them in batches and appends the text to timeseries.csv.part and
-// patches.csv.part as it grows, and puts the files in place when the run has ended.
+// thread formats them in batches and appends the text to the two files (PendingFile) as it
+// grows, and puts them in place as timeseries.csv and patches.csv when the run has ended.
 #pragma once
 
 #include <condition_variable>
@@ -21,7 +21,7 @@ namespace truckopt {
 
 class StreamedHistories {
  public:
-  // Into `folder` (a copy, holding its lock until written() returns).
+  // Into `folder` (a copy: the folder stays locked while the stream lives).
   explicit StreamedHistories(RunDirectory folder);
   StreamedHistories(const StreamedHistories&) = delete;
   StreamedHistories& operator=(const StreamedHistories&) = delete;

@@ -166,9 +166,9 @@ bool write_html_report(const std::string& run_dir) {
     // The folder is listed once, and the files looked for among its entries: each question
     // to the file system is a system call of about 25 us on a virtual machine.
     std::vector<fs::path> files;
-    // SQLite's write-ahead log and shared-memory index of an open evaluations.db are its
-    // own transient files, gone when the run closes the database, and so is the folder's
-    // lock (run_lock.hpp) and its marker (run_directory.hpp) are the folder's: not the run's files.
+    // Not the run's files: SQLite's write-ahead log and shared-memory index of an open
+    // evaluations.db (its own, gone when the run closes the database), and the folder's
+    // lock (run_lock.hpp) and marker (run_directory.hpp).
     const auto transient = [](const fs::path& f) {
       const std::string name = f.filename().string();
       const std::string tail = name.size() > 4 ? name.substr(name.size() - 4) : "";
@@ -242,13 +242,9 @@ bool write_html_report(const std::string& run_dir) {
              fmt::format("{:.1f} kB", fs::file_size(f) / 1024.0) + ")</li>\n";
     h += "</ul>\n</body></html>\n";
 
-    const fs::path part = dir / "report.html.part";
-    {
-      std::ofstream out(part, std::ios::binary);
-      out << h;
-      if (!out) throw std::runtime_error("cannot write " + part.string());
-    }
-    fs::rename(part, dir / "report.html");
+    PendingFile out((dir / "report.html").string());
+    out.append(h);
+    out.commit();
     return true;
   } catch (const std::exception& e) {
     std::cerr << "truckopt: report for " << run_dir << ": " << e.what() << "\n";

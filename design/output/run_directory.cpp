@@ -87,42 +87,68 @@ RunDirectory::RunDirectory(const std::string& path, const std::string& label, Fo
 }
 
 void RunDirectory::write(const std::string& name, const std::string& content) const {
-  PendingFile out(*this, name);
+  PendingFile out(file(name));
   out.append(content);
   out.commit();
 }
 
-PendingFile::PendingFile(const RunDirectory& dir, const std::string& name)
-    : final_name_(dir.file(name)), part_name_(final_name_ + ".part") {
-  fd_ = ::open(part_name_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd_ < 0) throw std::runtime_error(part_name_ + ": cannot write: " + std::strerror(errno));
+namespace {
+
+std::runtime_error file_error(const std::string& file, const std::string& what, int err) {
+  return std::runtime_error(file + ": " + what + ": " + std::strerror(err));
+}
+
+}  // namespace
+
+PendingFile::PendingFile(std::string path) : final_name_(std::move(path)), part_name_(final_name_ + ".part") {
+  const std::string folder = fs::path(final_name_).parent_path().string();
+  fd_ = ::open(folder.empty() ? "." : folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  unnamed_ = fd_ >= 0;
+  if (!unnamed_) fd_ = ::open(part_name_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw file_error(part_name_, "cannot write", errno);
 }
 
 PendingFile::~PendingFile() {
   if (fd_ < 0) return;
   ::close(fd_);
-  ::unlink(part_name_.c_str());
+  if (!unnamed_) ::unlink(part_name_.c_str());
 }
 
 void PendingFile::append(std::string_view bytes) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error(part_name_ + ": write failed: " + std::strerror(errno));
+    if (n < 0) throw file_error(final_name_, "write failed", errno);
+    if (n == 0) throw file_error(final_name_, "write failed", ENOSPC);
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
 }
 
 void PendingFile::commit() {
+  if (unnamed_) {
+    // A name for it, NAME.part (linkat does not replace a file, rename does), through
+    // /proc; else by the descriptor itself, which needs CAP_DAC_READ_SEARCH.
+    const std::string self = "/proc/self/fd/" + std::to_string(fd_);
+    const auto link = [&]() -> int {  // 0, or the reason
+      if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, part_name_.c_str(), AT_SYMLINK_FOLLOW) == 0) return 0;
+      if (errno == EEXIST) return EEXIST;
+      return ::linkat(fd_, "", AT_FDCWD, part_name_.c_str(), AT_EMPTY_PATH) == 0 ? 0 : errno;
+    };
+    int err = link();
+    if (err == EEXIST && ::unlink(part_name_.c_str()) == 0) err = link();  // a killed writer's NAME.part
+    if (err != 0) throw file_error(final_name_, "cannot put in place", err);
+    unnamed_ = false;  // from here it is NAME.part: removed if what follows fails
+  }
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0) {
     const int err = errno;
     ::unlink(part_name_.c_str());
-    throw std::runtime_error(part_name_ + ": write failed: " + std::strerror(err));
+    throw file_error(final_name_, "write failed", err);
   }
   if (std::rename(part_name_.c_str(), final_name_.c_str()) != 0) {
+    const int err = errno;
     ::unlink(part_name_.c_str());
-    throw std::runtime_error(final_name_ + ": cannot rename into place");
+    throw file_error(final_name_, "cannot put in place", err);
   }
 }
 

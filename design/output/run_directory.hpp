@@ -44,13 +44,14 @@ class RunDirectory {
   std::shared_ptr<const RunFolderLock> lock_;
 };
 
-// A file of a run written in pieces: to NAME.part in the folder, put in place under its
-// name by commit(). One never committed is removed, so that no file of a run is ever under
-// its name half-written. Throws std::runtime_error naming the file when it cannot be
-// written.
+// A file of a run written in pieces, put in place under its name by commit(): until then
+// it has no name in the folder (O_TMPFILE, where the file system allows it; elsewhere it is
+// NAME.part), so that no file of a run is ever under its name half-written, and a process
+// killed while writing leaves nothing. One never committed is discarded. Throws
+// std::runtime_error naming the file and the reason when it cannot be written.
 class PendingFile {
  public:
-  PendingFile(const RunDirectory& dir, const std::string& name);
+  explicit PendingFile(std::string path);
   PendingFile(const PendingFile&) = delete;
   PendingFile& operator=(const PendingFile&) = delete;
   ~PendingFile();
@@ -61,6 +62,7 @@ class PendingFile {
  private:
   std::string final_name_, part_name_;
   int fd_ = -1;
+  bool unnamed_ = false;  // O_TMPFILE: linked in at commit
 };
 
 // The version and git revision this binary was built from.

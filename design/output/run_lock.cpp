@@ -15,7 +15,8 @@ namespace truckopt {
 namespace {
 
 // The holder's pid is kept in an extended attribute of the lock file where the file
-// system has them (ext4, xfs, btrfs, tmpfs), else as the file's content. Content makes the
+// system has user attributes (ext4, xfs, btrfs; tmpfs from Linux 6.6), else as the file's
+// content. Content makes the
 // release dearer: the last close of an unlinked file that holds data evicts its inode with
 // journal work, 0.15-0.55 ms of every run on ext4 (an attribute: 6 us; bench/README.md,
 // eighth pass).
@@ -24,6 +25,7 @@ constexpr const char* kPidAttribute = "user.truckopt.pid";
 void record_holder(int fd) {
   const std::string pid = std::to_string(::getpid());
   if (::fsetxattr(fd, kPidAttribute, pid.data(), pid.size(), 0) == 0) return;
+  ::fremovexattr(fd, kPidAttribute);  // a killed holder's, which would be read first
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
     // The pid is only for the message; the lock holds without it.
   }

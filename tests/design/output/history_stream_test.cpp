@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "curving.hpp"
 #include "output/report.hpp"
@@ -96,6 +97,27 @@ TEST(StreamedHistories, AnotherResultIsWrittenFromItsSamples) {
   histories.write(r);
   histories.written();
   expect_files_of(dir, r);
+}
+
+// A file the side thread cannot put in place fails written(), naming it, and leaves
+// nothing of either history behind.
+TEST(StreamedHistories, AFileThatCannotBeWrittenFailsWrittenNamingIt) {
+  const testing::TempFolder dir;
+  const RunDirectory folder((dir / "run").string(), "test");
+  fs::create_directory(dir / "run" / "timeseries.csv");  // a folder where the file goes
+  StreamedHistories histories(folder);
+  SimulationResult r;
+  r.samples.resize(20);
+  for (const Observation& o : r.samples) histories.add(o);
+  histories.write(r);
+  try {
+    histories.written();
+    FAIL() << "the histories were written over a folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("timeseries.csv: cannot put in place"), std::string::npos) << e.what();
+  }
+  for (const char* name : {"patches.csv", "timeseries.csv.part", "patches.csv.part"})
+    EXPECT_FALSE(fs::exists(dir / "run" / name)) << name;
 }
 
 TEST(StreamedHistories, ARunThatNeverEndsLeavesNoThreadAndNoFileBehind) {

@@ -1,11 +1,15 @@
 // Reusing a run folder (design/output/run_directory.cpp): a new run replaces an earlier
-// run's files, --resume keeps them, and a folder truckopt did not make is refused.
+// run's files, --resume keeps them, and a folder truckopt did not make is refused. And its
+// files: never under their names half-written.
 #include "output/run_directory.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "cli/simulate_command.hpp"
 #include "input/config_error.hpp"
@@ -68,6 +72,42 @@ TEST(RunFolderReuse, ASimulationIntoAnEarlierRunsFolderReportsOnlyItsOwnFiles) {
   EXPECT_FALSE(fs::exists(folder / "contact_angle.png"));
   EXPECT_TRUE(fs::exists(folder / "summary.json"));
   EXPECT_EQ(read(folder / "report.html").find("contact_angle.png"), std::string::npos);
+}
+
+// A file written in pieces is under its name only once it is whole, replacing an earlier
+// one; none is left of one never committed, under its name or another.
+TEST(PendingFile, IsInPlaceOnlyWhenCommitted) {
+  const testing::TempFolder dir;
+  std::ofstream(dir / "front.csv") << "the earlier front\n";
+  {
+    PendingFile f((dir / "front.csv").string());
+    f.append("a,b\n");
+    f.append("1,2\n");
+    EXPECT_EQ(read(dir / "front.csv"), "the earlier front\n");
+    f.commit();
+  }
+  EXPECT_EQ(read(dir / "front.csv"), "a,b\n1,2\n");
+  {
+    PendingFile g((dir / "points.csv").string());
+    g.append("half");
+  }
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"front.csv"});
+}
+
+TEST(PendingFile, ThatCannotBePutInPlaceSaysWhyAndLeavesNothing) {
+  const testing::TempFolder dir;
+  fs::create_directory(dir / "summary.json");  // a folder where the file goes
+  PendingFile f((dir / "summary.json").string());
+  f.append("{}");
+  try {
+    f.commit();
+    FAIL() << "a file was renamed over a folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.json: cannot put in place: "), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "summary.json.part"));
 }
 
 }  // namespace

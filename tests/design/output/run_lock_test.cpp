@@ -6,6 +6,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/xattr.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,6 +36,12 @@ TEST(RunFolderLock, ASecondLockOfAHeldFolderIsRefusedNamingTheHolder) {
     const RunFolderLock first(folder);
     EXPECT_EQ(refusal(folder),
               folder + " is in use by another truckopt run (pid " + std::to_string(::getpid()) + ")");
+    // Where the file system keeps user attributes the pid is one, and the file holds no data
+    // (whose eviction would cost the release a journal transaction).
+    char pid[32];
+    if (::getxattr((dir / kRunLockFile).c_str(), "user.truckopt.pid", pid, sizeof pid) > 0) {
+      EXPECT_EQ(std::filesystem::file_size(dir / kRunLockFile), 0u);
+    }
   }
   EXPECT_FALSE(std::filesystem::exists(dir / kRunLockFile));  // released and removed
   EXPECT_EQ(refusal(folder), "");
