@@ -35,6 +35,12 @@ struct DocumentCounter : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// yaml-cpp's complaint at its line and column of `source`.
+ConfigError malformed(const std::string& source, const YAML::Exception& e) {
+  return ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": malformed YAML: " + e.msg);
+}
+
 }  // namespace
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
@@ -57,8 +63,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
     }
     return counter.documents == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": malformed YAML: " + e.msg);
+    throw malformed(source, e);
   }
 }
 
@@ -66,8 +71,7 @@ YAML::Node parse_catalog_yaml(const std::string& text, const std::string& source
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": malformed YAML: " + e.msg);
+    throw malformed(source, e);
   }
 }
 

@@ -16,9 +16,8 @@ void add_timeseries_row(const Observation& o, CsvText& csv);
 
 // patches.csv: its header, room for `rows` rows.
 CsvText patches_text(std::size_t rows);
-// The rows of loaded patches (normal force above zero); at most kPatchRowsPerSample.
+// The rows of loaded patches (normal force above zero).
 std::size_t patches_rows_of(const Observation& o);
 void add_patches_rows(const Observation& o, CsvText& csv);
-inline constexpr std::size_t kPatchRowsPerSample = 2 * kWheelsetCount * kMaxPatches;
 
 }  // namespace truckopt

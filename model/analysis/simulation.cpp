@@ -127,11 +127,6 @@ BdfOptions bdf_options(const StiffOptions& o) {
 
 }  // namespace
 
-std::size_t sample_capacity(const SimulationOptions& opt) {
-  // The grid's points from t = 0 and the run's end between two of them.
-  return opt.output_grid ? static_cast<std::size_t>(std::ceil(opt.duration / opt.output_interval)) + 2 : 2;
-}
-
 SimulationResult simulate(const FreightCar& car, const State& initial,
                           const SimulationOptions& opt, const ObservationSink& sink,
                           const ObservationSink& output_samples) {
@@ -160,7 +155,8 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
     r.status = s;
     r.message = describe(s, ws, t);
   };
-  r.samples.reserve(sample_capacity(opt));
+  if (opt.output_grid)  // the grid's points from t = 0, and the run's end between two of them
+    r.samples.reserve(static_cast<std::size_t>(std::ceil(opt.duration / opt.output_interval)) + 2);
   Observation o0;
   if (!observe(car, 0.0, initial, ws_obs, o0)) {
     fail(from_model(ws_obs.status), ws_obs, 0.0);

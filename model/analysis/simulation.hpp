@@ -89,7 +89,4 @@ SimulationResult simulate(const FreightCar& car, const State& initial,
                           const SimulationOptions& options, const ObservationSink& sink = {},
                           const ObservationSink& output_samples = {});
 
-// The most samples a run with these options keeps (its result's samples never hold more).
-std::size_t sample_capacity(const SimulationOptions& options);
-
 }  // namespace truckopt

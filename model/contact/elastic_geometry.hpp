@@ -119,9 +119,6 @@ class WheelRailSide {
   // (bytes without a keeper are copied first).
   std::string to_bytes() const;
   static std::shared_ptr<const WheelRailSide> from_bytes(SharedBytes bytes);
-  static std::shared_ptr<const WheelRailSide> from_bytes(std::string bytes) {
-    return from_bytes(SharedBytes::copy_of(std::move(bytes)));
-  }
 
   // All local minima of the gap at (shift, roll) with gaps (for reports and tests; allocates).
   std::vector<PatchGeometry> scan(double shift, double roll) const;

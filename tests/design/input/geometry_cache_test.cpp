@@ -168,7 +168,7 @@ TEST(GeometryCache, TheBaselinesElasticContactAndTableComeBackUnchanged) {
   ASSERT_EQ(entries(dir / "cache").size(), 2u);
   EXPECT_EQ(build_elastic_contact(spec)->to_bytes(), fresh_side);
   EXPECT_EQ(to_bytes(build_contact_table(spec)), fresh_table);
-  EXPECT_EQ(WheelRailSide::from_bytes(fresh_side.substr(0, fresh_side.size() / 2)), nullptr);
+  EXPECT_EQ(WheelRailSide::from_bytes({std::string_view(fresh_side).substr(0, fresh_side.size() / 2), nullptr}), nullptr);
 }
 
 }  // namespace
