@@ -41,3 +41,22 @@ function(truckopt_archive_in_executables out shared archive)
   endif()
   set(${out} "$<IF:$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>,${target},${shared}>" PARENT_SCOPE)
 endfunction()
+
+# The command-line program (and the test programs, to run as it does) carries the C++
+# runtime as well (-static-libstdc++): loading libstdc++ and relocating against it cost
+# every `truckopt` process about 1 ms of its start on a virtual machine (bench/README.md,
+# ninth pass). Its symbols stay inside the program
+# (--exclude-libs), so a module opened later (pagmo, Ipopt, Ceres, OpenMPI) binds the shared
+# libstdc++ that it and its libraries were built against; the two copies, of the same GCC,
+# share what the C library holds (malloc, stdio, threads), and exceptions and types cross
+# between them by name (libstdc++ compares type_info names: __GXX_MERGED_TYPEINFO_NAMES is 0
+# on GNU/Linux; tests/problems/pagmo_solver_test.cpp throws both ways through libpagmo).
+# libgcc_s stays shared: one unwinder for the whole process. Not with the sanitizers, whose
+# runtimes take over what the shared one provides.
+option(TRUCKOPT_STATIC_CXX_RUNTIME "The truckopt program links libstdc++ statically" ON)
+function(truckopt_static_cxx_runtime target)
+  if(TRUCKOPT_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+     AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize")
+    target_link_options(${target} PRIVATE -static-libstdc++ LINKER:--exclude-libs,libstdc++.a)
+  endif()
+endfunction()

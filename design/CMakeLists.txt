@@ -82,9 +82,12 @@ add_dependencies(truckopt_design truckopt_git_revision)
 target_include_directories(truckopt_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 truckopt_archive_in_executables(yaml yaml-cpp libyaml-cpp.a)
 truckopt_archive_in_executables(sqlite SQLite::SQLite3 libsqlite3.a)
+# fmt compiled in (header-only): libfmt.so would load the shared libstdc++ into the program
+# that carries its own (truckopt_static_cxx_runtime).
 target_link_libraries(truckopt_design PUBLIC truckopt_problems ${yaml} CLI11::CLI11
-                      fmt::fmt nlohmann_json::nlohmann_json ${sqlite})
+                      fmt::fmt-header-only nlohmann_json::nlohmann_json ${sqlite})
 target_compile_definitions(truckopt_design PRIVATE TRUCKOPT_VERSION="${PROJECT_VERSION}")
 
 add_executable(truckopt cli/main.cpp)
 target_link_libraries(truckopt PRIVATE truckopt_design)
+truckopt_static_cxx_runtime(truckopt)

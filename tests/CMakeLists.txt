@@ -18,6 +18,9 @@ function(truckopt_test_executable name)
   cmake_parse_arguments(T "" "SLOW" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBRARIES} truckopt_test_support GTest::gtest_main)
+  # The C++ runtime as the program carries it, so that the tests that open the solver
+  # modules run them beside a second copy of it, as every `truckopt pareto` does.
+  truckopt_static_cxx_runtime(${name})
   # NO_PRETTY_VALUES: the name generators give each parameter its name; without it CMake
   # appends the parameter's bytes (pointers, different in every build) to the test name.
   set(common WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 
 namespace truckopt {
 namespace {
@@ -190,6 +192,47 @@ TEST(ParetoFront, PagmosZdtProblemsReach95PercentOfTheTrueHypervolume) {
 
 TEST(ParetoFront, RefusesAReferencePointOfTheWrongSize) {
   EXPECT_THROW(pareto_front(Zdt1{}, MultiObjectiveOptions{}, {1.1}), std::invalid_argument);
+}
+
+// Between a caller and its Problem lie the pagmo module's frames and libpagmo's, built
+// against the shared C++ runtime, while the program (and this test) carries its own copy
+// (cmake/archives_in_executables.cmake). What either side throws must reach the other whole
+// and as its own type.
+struct FitnessFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct FailingZdt1 : Zdt1 {
+  std::vector<double> fitness(const std::vector<double>& x) const override {
+    throw FitnessFailure("no fitness at x1 = " + std::to_string(x[0]));
+  }
+};
+
+TEST(ParetoFront, AProblemsExceptionReachesTheCallerThroughPagmoAsItsOwnType) {
+  MultiObjectiveOptions o;
+  o.population = 8;
+  o.generations = 1;
+  try {
+    pareto_front(FailingZdt1{}, o, {1.1, 1.1});
+    ADD_FAILURE() << "pareto_front returned";
+  } catch (const FitnessFailure& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("no fitness at x1 = ", 0), 0u) << e.what();
+  }
+}
+
+// Bounds pagmo refuses (a lower above its upper): libpagmo's own std::invalid_argument.
+struct InvertedZdt1 : Zdt1 {
+  std::pair<std::vector<double>, std::vector<double>> get_bounds() const override {
+    return {std::vector<double>(10, 1.0), std::vector<double>(10, 0.0)};
+  }
+};
+
+TEST(ParetoFront, PagmosOwnRefusalReachesTheCallerAsInvalidArgument) {
+  try {
+    pareto_front(InvertedZdt1{}, MultiObjectiveOptions{}, {1.1, 1.1});
+    ADD_FAILURE() << "pareto_front returned";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bound"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
