@@ -12,11 +12,11 @@ add_library(truckopt_problems curving_problem.cpp design_space.cpp evaluation_st
   evaluator.cpp ipopt_options.cpp nlopt_solver.cpp outcome.cpp pagmo_solver.cpp module_loader.cpp
   problem.cpp mpi_session.cpp calibration.cpp parallel.cpp regimes.cpp sensitivity.cpp)
 target_include_directories(truckopt_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(truckopt_problems PUBLIC truckopt_objectives Threads::Threads ${CMAKE_DL_LIBS}
-                      PRIVATE NLopt::nlopt)
+target_link_libraries(truckopt_problems PUBLIC truckopt_objectives Threads::Threads ${CMAKE_DL_LIBS})
 # The solver libraries few commands need, each in a module of its own beside the
 # executables, opened on first use (module_loader.hpp): libpagmo's start-up would cost
-# every process 50 ms, Ipopt's, Ceres's and OpenMPI's 7 ms together. The modules resolve
+# every process 50 ms, Ipopt's, Ceres's and OpenMPI's 7 ms together, even NLopt's single
+# library 0.2 ms. The modules resolve
 # the program's symbols from the executable (CMAKE_ENABLE_EXPORTS at the top level).
 function(truckopt_module name)
   add_library(${name} MODULE ${ARGN})
@@ -29,6 +29,8 @@ function(truckopt_module name)
 endfunction()
 truckopt_module(truckopt_pagmo pagmo_module.cpp)
 target_link_libraries(truckopt_pagmo PRIVATE Pagmo::pagmo)
+truckopt_module(truckopt_nlopt nlopt_module.cpp)
+target_link_libraries(truckopt_nlopt PRIVATE NLopt::nlopt)
 truckopt_module(truckopt_ipopt ipopt_solver.cpp)
 target_link_libraries(truckopt_ipopt PRIVATE PkgConfig::IPOPT)
 truckopt_module(truckopt_ceres calibration_fit.cpp)

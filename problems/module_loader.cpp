@@ -9,6 +9,7 @@
 #include "calibration.hpp"
 #include "ipopt_solver.hpp"
 #include "mpi_evaluation.hpp"
+#include "nlopt_solver.hpp"
 #include "pagmo_module.hpp"
 
 namespace truckopt {
@@ -41,6 +42,9 @@ void* module_symbol(const std::string& file, const char* entry, const char* need
 
 const PagmoModule& pagmo_module() {
   return open_module<PagmoModule>("libtruckopt_pagmo.so", "truckopt_pagmo_module", "the Pareto front");
+}
+const NloptModule& nlopt_module() {
+  return open_module<NloptModule>("libtruckopt_nlopt.so", "truckopt_nlopt_module", "NLopt");
 }
 const IpoptModule& ipopt_module() {
   return open_module<IpoptModule>("libtruckopt_ipopt.so", "truckopt_ipopt_module", "Ipopt");

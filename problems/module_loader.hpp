@@ -1,7 +1,7 @@
 // The solver libraries few commands need live in shared modules beside the executable,
-// each opened on its first use: pagmo (pagmo_module.hpp), Ipopt with MUMPS, BLAS and
-// Fortran (ipopt_solver.hpp), Ceres with glog and SuiteSparse (calibration.hpp) and
-// OpenMPI (mpi_evaluation.hpp). Linked into every process, their 36 libraries' loading
+// each opened on its first use: pagmo (pagmo_module.hpp), NLopt (nlopt_solver.hpp), Ipopt
+// with MUMPS, BLAS and Fortran (ipopt_solver.hpp), Ceres with glog and SuiteSparse
+// (calibration.hpp) and OpenMPI (mpi_evaluation.hpp). Linked into every process, their 36 libraries' loading
 // and page faults cost each one 7 ms (`truckopt --help` took 13.6 ms with them, 5.5
 // without; a `truckopt simulate` 49 ms, 39 without), and libpagmo 50 ms more. A module resolves the program's own symbols from the executable that opened it
 // (executables export theirs: CMAKE_ENABLE_EXPORTS), so its code defines only what is

@@ -60,8 +60,17 @@ struct OptimizeResult {
   SolverStatus status;     // how the solve ended
 };
 
-// Throws std::invalid_argument for options that are not IsValid.
+// Throws std::invalid_argument for options that are not IsValid. Opens the NLopt module
+// (module_loader.hpp) on its first call.
 OptimizeResult minimize_nlopt(const Problem& problem, std::vector<double> x0,
                               const NloptOptions& options);
 
+// The module's table, and the module opened once.
+struct NloptModule {
+  OptimizeResult (*minimize)(const Problem&, std::vector<double>, const NloptOptions&);
+};
+const NloptModule& nlopt_module();
+
 }  // namespace truckopt
+
+extern "C" const truckopt::NloptModule* truckopt_nlopt_module();
