@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <iterator>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,140 +74,239 @@ void back_heap_with_huge_pages() {
   mallopt(M_TOP_PAD, kDefaultTopPad);
 }
 
-// Runs the command the user asked for; every exception it lets out reaches main's one handler.
-int run(int argc, char** argv) {
-  CLI::App app{"truckopt: freight-car curving simulation and suspension design"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", truckopt::tool_version());
-  truckopt::SimulateArgs sim;
-  CLI::App* simulate = app.add_subcommand(
-      "simulate", "Run a curve entry (with no FILE: the embedded thesis baseline)");
-  simulate->add_option("file", sim.file, "case YAML (default: the embedded baseline)");
-  simulate->add_option("--set", sim.overrides, "override a key, e.g. --set run.speed='40 ft/s'")
-      ->take_all();
-  simulate->add_option("--out", sim.out, "output folder (default: a new folder under runs/)");
-  simulate->add_option("--integrator", sim.integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
-  truckopt::add_number_option(simulate, "--dt", sim.dt, "RK4 step, e.g. '0.75 ms' (rk4: throughout; rk4-thesis: the "
-                                       "off-flange step, on-flange a quarter of it)",
-                              "a time step (s, ms)", truckopt::dim::time);
-  simulate->add_flag("--no-figures", sim.no_figures, "skip the gnuplot figures");
+// Each command adds itself and its options to the program's command line and returns how
+// to run it with what the parse leaves in its arguments (kept alive by the closure).
+using Run = std::function<int()>;
 
-  truckopt::RegimeArgs reg;
-  CLI::App* regime = app.add_subcommand(
+Run simulate_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::SimulateArgs>();
+  CLI::App* c = app.add_subcommand("simulate", "Run a curve entry (with no FILE: the embedded thesis baseline)");
+  c->add_option("file", a->file, "case YAML (default: the embedded baseline)");
+  c->add_option("--set", a->overrides, "override a key, e.g. --set run.speed='40 ft/s'")->take_all();
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  c->add_option("--integrator", a->integrator, "the case's (bdf in the catalog's baseline), bdf, adaptive, rk4 or rk4-thesis");
+  truckopt::add_number_option(c, "--dt", a->dt, "RK4 step, e.g. '0.75 ms' (rk4: throughout; rk4-thesis: the "
+                              "off-flange step, on-flange a quarter of it)",
+                              "a time step (s, ms)", truckopt::dim::time);
+  c->add_flag("--no-figures", a->no_figures, "skip the gnuplot figures");
+  return [a] { return truckopt::run_simulate(*a); };
+}
+
+Run regime_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::RegimeArgs>();
+  CLI::App* c = app.add_subcommand(
       "regime", "A car through a named test regime (hunting, constant-curving, spiral-negotiation, twist-roll, "
                 "yaw-sway, dynamic-curving, or all), judged against the FRA's limits");
-  regime->add_option("name", reg.name, "the regime, or all")->required();
-  regime->add_option("file", reg.file, "case YAML (default: the embedded baseline)");
-  regime->add_option("--set", reg.overrides, "override a key of the case")->take_all();
-  regime->add_option("--out", reg.out, "output folder (default: a new folder under runs/)");
-  regime->add_option("--class", reg.track_class, "FRA track class 1-5 of the perturbations and speeds (default 4)");
-  regime->add_option("--seed", reg.seed, "seed of the hunting regime's random track (default 1)");
-  regime->add_option("--threads", reg.threads, "runs at once (default 2)");
+  c->add_option("name", a->name, "the regime, or all")->required();
+  c->add_option("file", a->file, "case YAML (default: the embedded baseline)");
+  c->add_option("--set", a->overrides, "override a key of the case")->take_all();
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  c->add_option("--class", a->track_class, "FRA track class 1-5 of the perturbations and speeds (default 4)");
+  c->add_option("--seed", a->seed, "seed of the hunting regime's random track (default 1)");
+  c->add_option("--threads", a->threads, "runs at once (default 2)");
+  return [a] { return truckopt::run_regime(*a); };
+}
 
-  truckopt::ContactArgs con;
-  CLI::App* contact = app.add_subcommand(
-      "contact", "Wheel/rail contact geometry from profiles: the table, conicity and plots");
-  contact->add_option("--wheel", con.wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
-  contact->add_option("--rail", con.rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
-  contact->add_option("--preset", con.preset, "placement defaults: na-freight (default) or manchester");
-  truckopt::add_case_number_option(contact, "--gauge", con.gauge, "track gauge, e.g. '56.5 in' (a bare number is m)", "contact.placement", "track_gauge");
-  truckopt::add_case_number_option(contact, "--gauge-depth", con.gauge_depth,
+Run contact_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::ContactArgs>();
+  CLI::App* c = app.add_subcommand("contact", "Wheel/rail contact geometry from profiles: the table, conicity and plots");
+  c->add_option("--wheel", a->wheel, "wheel profile (.prw SIMPACK or .csv y_m,z_m)")->required();
+  c->add_option("--rail", a->rail, "rail profile (.prr SIMPACK or .csv y_m,z_m)")->required();
+  c->add_option("--preset", a->preset, "placement defaults: na-freight (default) or manchester");
+  truckopt::add_case_number_option(c, "--gauge", a->gauge, "track gauge, e.g. '56.5 in' (a bare number is m)", "contact.placement", "track_gauge");
+  truckopt::add_case_number_option(c, "--gauge-depth", a->gauge_depth,
                                    "depth below the top of rail where gauge is measured, e.g. '14 mm'", "contact.placement",
                                    "gauge_depth");
-  truckopt::add_case_number_option(contact, "--cant", con.cant, "rail cant, rad (1:40 = 0.025)", "contact.placement", "rail_cant");
-  truckopt::add_case_number_option(contact, "--back-to-back", con.back_to_back, "distance between flange backs, e.g. '53 in'",
+  truckopt::add_case_number_option(c, "--cant", a->cant, "rail cant, rad (1:40 = 0.025)", "contact.placement", "rail_cant");
+  truckopt::add_case_number_option(c, "--back-to-back", a->back_to_back, "distance between flange backs, e.g. '53 in'",
                                    "contact.placement", "back_to_back");
-  truckopt::add_case_number_option(contact, "--tape-distance", con.tape_distance, "flange back to tape circle, e.g. '70 mm'",
+  truckopt::add_case_number_option(c, "--tape-distance", a->tape_distance, "flange back to tape circle, e.g. '70 mm'",
                                    "contact.placement", "tape_circle_distance");
-  truckopt::add_case_number_option(contact, "--radius", con.radius, "nominal rolling radius at the tape circle, e.g. '18 in'",
+  truckopt::add_case_number_option(c, "--radius", a->radius, "nominal rolling radius at the tape circle, e.g. '18 in'",
                                    "contact.placement", "nominal_rolling_radius");
-  contact->add_option("--rail-gauge-side", con.rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
-  truckopt::add_number_option(contact, "--wheel-flange-back", con.wheel_flange_back,
+  c->add_option("--rail-gauge-side", a->rail_gauge_side, "side of the rail file's y facing the gauge: negative (default) or positive");
+  truckopt::add_number_option(c, "--wheel-flange-back", a->wheel_flange_back,
                               "flange back in the wheel file's y, e.g. '-70 mm' (default: the profile's end beyond the flange)",
                               "a position (m, mm, in)", truckopt::dim::length);
-  truckopt::add_case_number_option(contact, "--half-range", con.half_range, "table half range (default 25 mm)", "contact.grid",
+  truckopt::add_case_number_option(c, "--half-range", a->half_range, "table half range (default 25 mm)", "contact.grid",
                                    "table_half_range");
-  truckopt::add_case_number_option(contact, "--step", con.step, "table step (default 0.05 mm)", "contact.grid", "table_step");
-  truckopt::add_number_option(contact, "--wheel-load", con.wheel_load,
+  truckopt::add_case_number_option(c, "--step", a->step, "table step (default 0.05 mm)", "contact.grid", "table_step");
+  truckopt::add_number_option(c, "--wheel-load", a->wheel_load,
                               "static load on each wheel for elastic_patches.csv, e.g. '35 klbf' (default 100 kN: between a "
                               "loaded 286k car's 159 kN and an empty car's 28 kN; the patches and their normal "
                               "stiffness depend on the load)",
                               "a force (N, kN, lbf)", truckopt::dim::force);
-  contact->add_option("--out", con.out, "output folder (default: a new folder under runs/)");
-  contact->add_flag("--no-figures", con.no_figures, "skip the gnuplot figures");
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  c->add_flag("--no-figures", a->no_figures, "skip the gnuplot figures");
+  return [a] { return truckopt::run_contact(*a); };
+}
 
-  truckopt::StabilityArgs st;
-  CLI::App* stability = app.add_subcommand(
-      "stability", "Linear and nonlinear critical speed on tangent track (no FILE: the baseline)");
-  stability->add_option("file", st.file, "case YAML (default: the embedded baseline)");
-  stability->add_option("--set", st.overrides, "override a key")->take_all();
-  stability->add_option("--method", st.method, "linear (default), nonlinear or both");
-  stability->add_option("--speeds", st.speeds, "a:b:n, speeds scanned and searched, e.g. '10 mph:130 mph:12' (default 5:60:12, m/s)");
-  stability->add_option("--out", st.out, "output folder (default: a new folder under runs/)");
-  stability->add_flag("--no-figures", st.no_figures, "skip the gnuplot figures");
+Run stability_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::StabilityArgs>();
+  CLI::App* c = app.add_subcommand("stability", "Linear and nonlinear critical speed on tangent track (no FILE: the baseline)");
+  c->add_option("file", a->file, "case YAML (default: the embedded baseline)");
+  c->add_option("--set", a->overrides, "override a key")->take_all();
+  c->add_option("--method", a->method, "linear (default), nonlinear or both");
+  c->add_option("--speeds", a->speeds, "a:b:n, speeds scanned and searched, e.g. '10 mph:130 mph:12' (default 5:60:12, m/s)");
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  c->add_flag("--no-figures", a->no_figures, "skip the gnuplot figures");
+  return [a] { return truckopt::run_stability(*a); };
+}
 
-  // optimize, pareto and calibrate: a study YAML and the same options.
-  auto study_command = [&app](const char* name, const char* what, truckopt::StudyArgs& a, bool resumable) {
-    CLI::App* c = app.add_subcommand(name, what);
-    c->add_option("study", a.study, "study YAML")->required();
-    c->add_option("--set", a.overrides, "override a key of the study")->take_all();
-    c->add_option("--out", a.out, "output folder (default: a new folder under runs/)");
-    if (resumable) c->add_flag("--resume", a.resume, "answer finished evaluations from the folder's evaluations.db");
-    c->add_flag("--no-figures", a.no_figures, "skip the gnuplot figures");
-    return c;
-  };
-  truckopt::StudyArgs op, pa, ca, sw, se;
-  CLI::App* optimize = study_command("optimize", "Search a truck design over a scenario set", op, true);
-  CLI::App* pareto = study_command(
-      "pareto", "The front of a trade-off (critical speed against curving) over a design space", pa, true);
-  CLI::App* sweep = study_command(
-      "study", "A parameter sweep: a case over a list or grid of settings, in parallel", sw, false);
-  CLI::App* sensitivity = study_command(
-      "sensitivity", "Which design variables matter: Morris screening or Sobol indices over a study's space", se, true);
-  CLI::App* calibrate =
-      study_command("calibrate", "Fit friction (or any) parameters to reference traces with Ceres", ca, false);
+// optimize, pareto, study, sensitivity and calibrate: a study YAML and the same options.
+template <int (*run_study)(const truckopt::StudyArgs&)>
+Run study_command(CLI::App& app, const char* name, const char* what, bool resumable) {
+  auto a = std::make_shared<truckopt::StudyArgs>();
+  CLI::App* c = app.add_subcommand(name, what);
+  c->add_option("study", a->study, "study YAML")->required();
+  c->add_option("--set", a->overrides, "override a key of the study")->take_all();
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  if (resumable) c->add_flag("--resume", a->resume, "answer finished evaluations from the folder's evaluations.db");
+  c->add_flag("--no-figures", a->no_figures, "skip the gnuplot figures");
+  return [a] { return run_study(*a); };
+}
 
-  truckopt::SynthArgs sy;
-  CLI::App* synth = app.add_subcommand(
-      "synth", "Reference traces from the model itself, with seeded noise (for testing calibration)");
-  synth->add_option("file", sy.file, "case YAML (default: the embedded baseline)");
-  synth->add_option("--set", sy.overrides, "override a key of the case")->take_all();
-  synth->add_option("--channels", sy.channels, "output channels, e.g. ws1_aoa truck1_warp")->required()->delimiter(',');
-  truckopt::add_number_option(synth, "--noise", sy.noise,
+Run synth_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::SynthArgs>();
+  CLI::App* c = app.add_subcommand("synth", "Reference traces from the model itself, with seeded noise (for testing calibration)");
+  c->add_option("file", a->file, "case YAML (default: the embedded baseline)");
+  c->add_option("--set", a->overrides, "override a key of the case")->take_all();
+  c->add_option("--channels", a->channels, "output channels, e.g. ws1_aoa truck1_warp")->required()->delimiter(',');
+  truckopt::add_number_option(c, "--noise", a->noise,
                               "Gaussian noise, standard deviation as a fraction of each channel's RMS (default 0.02)",
                               "a fraction in [0, 1)");
-  synth->add_option("--seed", sy.seed, "random seed (default 1)");
-  truckopt::add_number_option(synth, "--every", sy.every, "sample interval (default 10 ms)", "a sample interval (s, ms)",
+  c->add_option("--seed", a->seed, "random seed (default 1)");
+  truckopt::add_number_option(c, "--every", a->every, "sample interval (default 10 ms)", "a sample interval (s, ms)",
                               truckopt::dim::time);
-  synth->add_option("--out", sy.out, "output folder (default: a new folder under runs/)");
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  return [a] { return truckopt::run_synth(*a); };
+}
 
-  truckopt::EvaluateArgs ev;
-  CLI::App* evaluate = app.add_subcommand(
+Run evaluate_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::EvaluateArgs>();
+  CLI::App* c = app.add_subcommand(
       "evaluate", "One design of a study as JSON, for an optimiser that runs a program per design (Dakota, OpenMDAO)");
-  evaluate->add_option("study", ev.study, "study YAML (optimize or pareto)")->required();
-  evaluate->add_option("--params", ev.params, "the design: JSON of variables by name, SI or with units")->required();
-  evaluate->add_option("--set", ev.overrides, "override a key of the study")->take_all();
-  evaluate->add_option("--out", ev.out, "the answer's JSON file (default: stdout)");
+  c->add_option("study", a->study, "study YAML (optimize or pareto)")->required();
+  c->add_option("--params", a->params, "the design: JSON of variables by name, SI or with units")->required();
+  c->add_option("--set", a->overrides, "override a key of the study")->take_all();
+  c->add_option("--out", a->out, "the answer's JSON file (default: stdout)");
+  return [a] { return truckopt::run_evaluate(*a); };
+}
 
-  truckopt::CompareArgs cmp;
-  CLI::App* compare = app.add_subcommand(
+Run compare_command(CLI::App& app) {
+  auto a = std::make_shared<truckopt::CompareArgs>();
+  CLI::App* c = app.add_subcommand(
       "compare", "Several simulate runs side by side: key numbers and the lead wheelset's histories overlaid");
-  compare->add_option("runs", cmp.runs, "simulate run folders, two or more")->required();
-  compare->add_option("--out", cmp.out, "output folder (default: a new folder under runs/)");
-  compare->add_flag("--no-figures", cmp.no_figures, "skip the gnuplot figures");
+  c->add_option("runs", a->runs, "simulate run folders, two or more")->required();
+  c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
+  c->add_flag("--no-figures", a->no_figures, "skip the gnuplot figures");
+  return [a] { return truckopt::run_compare(*a); };
+}
 
-  CLI::App* report = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");
-  std::string report_dir;
-  report->add_option("run", report_dir, "run folder")->required();
+Run report_command(CLI::App& app) {
+  auto folder = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("report", "Write report.html in a run folder (every command does at its end)");
+  c->add_option("run", *folder, "run folder")->required();
+  return [folder] { return truckopt::run_report(*folder); };
+}
 
-  CLI::App* reference = app.add_subcommand("reference", "Print the reference page of an input format (Markdown)");
-  std::string reference_name;
-  reference->add_option("format", reference_name, "case, study, sweep, calibration or files")->required();
+Run reference_command(CLI::App& app) {
+  auto name = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("reference", "Print the reference page of an input format (Markdown)");
+  c->add_option("format", *name, "case, study, sweep, calibration or files")->required();
+  return [name] {
+    const auto& names = truckopt::reference_page_names();
+    if (std::find(names.begin(), names.end(), *name) == names.end()) {
+      std::cerr << "truckopt: no reference page '" << *name << "'" << truckopt::did_you_mean(*name, names)
+                << " (expected case, study, sweep, calibration or files)\n";
+      return 2;
+    }
+    std::cout << truckopt::reference_page(*name);
+    return 0;
+  };
+}
 
-  CLI::App* cat = app.add_subcommand("catalog", "List the embedded cases, or print one");
-  std::string entry;
-  cat->add_option("name", entry, "case to print, its paths made absolute so the copy runs anywhere; any command "
-                                 "that takes a case file also takes the name");
+Run catalog_command(CLI::App& app) {
+  auto entry = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("catalog", "List the embedded cases, or print one");
+  c->add_option("name", *entry, "case to print, its paths made absolute so the copy runs anywhere; any command "
+                                "that takes a case file also takes the name");
+  return [entry] {
+    if (entry->empty()) {
+      // The name and what it is, so a first user can choose without printing each.
+      std::size_t width = 0;
+      for (const auto& e : truckopt::catalog()) width = std::max(width, std::string(e.name).size());
+      for (const auto& e : truckopt::catalog())
+        std::cout << e.name << std::string(width + 2 - std::string(e.name).size(), ' ')
+                  << truckopt::catalog_description(e.name) << "\n";
+      return 0;
+    }
+    if (!truckopt::is_catalog_name(*entry)) {
+      std::vector<std::string> names;
+      for (const auto& e : truckopt::catalog()) names.push_back(e.name);
+      std::cerr << "truckopt: no catalog case '" << *entry << "'" << truckopt::did_you_mean(*entry, names)
+                << "; `truckopt catalog` lists them\n";
+      return 2;
+    }
+    std::cout << truckopt::catalog_text_to_copy(*entry);
+    return 0;
+  };
+}
+
+// The commands, in the order --help lists them.
+struct Command {
+  const char* name;
+  Run (*define)(CLI::App&);
+};
+constexpr Command kCommands[] = {
+    {"simulate", simulate_command},
+    {"regime", regime_command},
+    {"contact", contact_command},
+    {"stability", stability_command},
+    {"optimize", [](CLI::App& app) {
+       return study_command<truckopt::run_optimize>(app, "optimize", "Search a truck design over a scenario set", true);
+     }},
+    {"pareto", [](CLI::App& app) {
+       return study_command<truckopt::run_pareto>(
+           app, "pareto", "The front of a trade-off (critical speed against curving) over a design space", true);
+     }},
+    {"study", [](CLI::App& app) {
+       return study_command<truckopt::run_sweep>(
+           app, "study", "A parameter sweep: a case over a list or grid of settings, in parallel", false);
+     }},
+    {"sensitivity", [](CLI::App& app) {
+       return study_command<truckopt::run_sensitivity>(
+           app, "sensitivity", "Which design variables matter: Morris screening or Sobol indices over a study's space", true);
+     }},
+    {"calibrate", [](CLI::App& app) {
+       return study_command<truckopt::run_calibrate>(
+           app, "calibrate", "Fit friction (or any) parameters to reference traces with Ceres", false);
+     }},
+    {"synth", synth_command},
+    {"evaluate", evaluate_command},
+    {"compare", compare_command},
+    {"report", report_command},
+    {"reference", reference_command},
+    {"catalog", catalog_command},
+};
+
+// Runs the command the user asked for; every exception it lets out reaches main's one handler.
+// A command named first on the line is the only one built (building all fifteen, with their
+// option validators, took 0.3 ms of every run); anything else (--help, --version, a word
+// that is no command) sees them all.
+int run(int argc, char** argv) {
+  CLI::App app{"truckopt: freight-car curving simulation and suspension design"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", truckopt::tool_version());
+  const std::string first = argc > 1 ? argv[1] : "";
+  const bool named = std::any_of(std::begin(kCommands), std::end(kCommands),
+                                 [&](const Command& c) { return first == c.name; });
+  std::vector<std::pair<const CLI::App*, Run>> runs;
+  for (const Command& c : kCommands)
+    if (!named || first == c.name) {
+      Run r = c.define(app);
+      runs.emplace_back(app.get_subcommand(c.name), std::move(r));
+    }
 
   try {
     app.parse(argc, argv);
@@ -212,8 +314,8 @@ int run(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     // A word that is no command: CLI11 says only that a command is required.
     std::vector<std::string> commands;
-    for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
-    if (argc > 1 && argv[1][0] != '-' && std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+    for (const Command& c : kCommands) commands.push_back(c.name);
+    if (!named && argc > 1 && argv[1][0] != '-') {
       std::string list;
       for (const std::string& c : commands) list += (list.empty() ? "" : ", ") + c;
       std::cerr << "truckopt: '" << argv[1] << "' is not a command" << truckopt::did_you_mean(argv[1], commands)
@@ -224,49 +326,9 @@ int run(int argc, char** argv) {
     std::cerr << "truckopt: " << e.what() << "\n";
     return 2;
   }
-  if (*cat) {
-    if (entry.empty()) {
-      // The name and what it is, so a first user can choose without printing each.
-      std::size_t width = 0;
-      for (const auto& e : truckopt::catalog()) width = std::max(width, std::string(e.name).size());
-      for (const auto& e : truckopt::catalog())
-        std::cout << e.name << std::string(width + 2 - std::string(e.name).size(), ' ')
-                  << truckopt::catalog_description(e.name) << "\n";
-      return 0;
-    }
-    if (!truckopt::is_catalog_name(entry)) {
-      std::vector<std::string> names;
-      for (const auto& e : truckopt::catalog()) names.push_back(e.name);
-      std::cerr << "truckopt: no catalog case '" << entry << "'" << truckopt::did_you_mean(entry, names)
-                << "; `truckopt catalog` lists them\n";
-      return 2;
-    }
-    std::cout << truckopt::catalog_text_to_copy(entry);
-    return 0;
-  }
-  if (*reference) {
-    const auto& names = truckopt::reference_page_names();
-    if (std::find(names.begin(), names.end(), reference_name) == names.end()) {
-      std::cerr << "truckopt: no reference page '" << reference_name << "'" << truckopt::did_you_mean(reference_name, names)
-                << " (expected case, study, sweep, calibration or files)\n";
-      return 2;
-    }
-    std::cout << truckopt::reference_page(reference_name);
-    return 0;
-  }
-  if (*report) return truckopt::run_report(report_dir);
-  if (*compare) return truckopt::run_compare(cmp);
-  if (*evaluate) return truckopt::run_evaluate(ev);
-  if (*contact) return truckopt::run_contact(con);
-  if (*stability) return truckopt::run_stability(st);
-  if (*optimize) return truckopt::run_optimize(op);
-  if (*pareto) return truckopt::run_pareto(pa);
-  if (*synth) return truckopt::run_synth(sy);
-  if (*calibrate) return truckopt::run_calibrate(ca);
-  if (*sweep) return truckopt::run_sweep(sw);
-  if (*sensitivity) return truckopt::run_sensitivity(se);
-  if (*regime) return truckopt::run_regime(reg);
-  return truckopt::run_simulate(sim);
+  for (const auto& [command, r] : runs)
+    if (*command) return r();
+  return 2;  // not reached: require_subcommand(1)
 }
 
 }  // namespace

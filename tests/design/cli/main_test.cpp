@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "support/cli.hpp"
@@ -73,6 +75,28 @@ TEST(Main, AContactOptionIsCheckedAgainstItsCaseKeysPlausibleRange) {
 TEST(Main, AWordThatIsNoCommandIsNamedWithTheClosestCommand) {
   // CLI11 said only "A subcommand is required".
   expect_one_line_refusal("simulat", "'simulat' is not a command (did you mean 'simulate'?) (expected one of simulate,");
+}
+
+// A command named first is the only one main builds (design/cli/main.cpp): the program's
+// help still lists all fifteen, and a command's help its own options.
+std::string help_of(const std::string& args, const testing::TempFolder& dir) {
+  const std::string file = (dir / "help.txt").string();
+  const int status = std::system((std::string(TRUCKOPT_EXE) + " " + args + " > " + file + " 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
+  std::ifstream in(file);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Main, TheHelpListsEveryCommandAndACommandsHelpItsOwnOptions) {
+  const testing::TempFolder dir;
+  const std::string all = help_of("--help", dir);
+  for (const char* c : {"simulate", "regime", "contact", "stability", "optimize", "pareto", "study", "sensitivity",
+                        "calibrate", "synth", "evaluate", "compare", "report", "reference", "catalog"})
+    EXPECT_NE(all.find(std::string("\n  ") + c + " "), std::string::npos) << c << " in\n" << all;
+  const std::string contact = help_of("contact --help", dir);
+  EXPECT_NE(contact.find("--wheel-flange-back"), std::string::npos) << contact;
+  EXPECT_NE(contact.find("--tape-distance"), std::string::npos) << contact;
+  EXPECT_EQ(contact.find("--integrator"), std::string::npos) << contact;  // simulate's
 }
 
 TEST(Main, ACommandLineErrorIsOneLine) {
