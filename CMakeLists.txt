@@ -8,8 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# Executables export their symbols to the modules they open (problems/module_loader.hpp).
-set(CMAKE_ENABLE_EXPORTS ON)
+# Executables export truckopt's symbols, and only those, to the modules they open
+# (problems/module_loader.hpp; cmake/program_exports.list says why only those).
+add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:LINKER:--dynamic-list=${CMAKE_SOURCE_DIR}/cmake/program_exports.list>")
 add_compile_options(-Wall -Wextra -Wpedantic)
 # The libraries link into the Python module (a shared object) as well as the executables.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

@@ -45,14 +45,22 @@ endfunction()
 # The command-line program (and the test programs, to run as it does) carries the C++
 # runtime as well (-static-libstdc++): loading libstdc++ and relocating against it cost
 # every `truckopt` process about 1 ms of its start on a virtual machine (bench/README.md,
-# ninth pass). Its symbols stay inside the program
-# (--exclude-libs), so a module opened later (pagmo, Ipopt, Ceres, OpenMPI) binds the shared
-# libstdc++ that it and its libraries were built against; the two copies, of the same GCC,
-# share what the C library holds (malloc, stdio, threads), and exceptions and types cross
-# between them by name (libstdc++ compares type_info names: __GXX_MERGED_TYPEINFO_NAMES is 0
-# on GNU/Linux; tests/problems/pagmo_solver_test.cpp throws both ways through libpagmo).
-# libgcc_s stays shared: one unwinder for the whole process. Not with the sanitizers, whose
-# runtimes take over what the shared one provides.
+# ninth pass). Its symbols stay inside the program (--exclude-libs), and the program offers
+# the modules truckopt's symbols only (cmake/program_exports.list), so a module opened later
+# (pagmo, NLopt, Ipopt, Ceres, OpenMPI) and its libraries bind the shared libstdc++ they were
+# built against and never the program's copy of its code. The two copies (on Debian 12 both
+# of GCC 12) share what the C library holds (malloc, stdio, threads); exceptions and types
+# cross between them by name (libstdc++ compares type_info names:
+# __GXX_MERGED_TYPEINFO_NAMES is 0 on GNU/Linux; tests/problems/pagmo_solver_test.cpp
+# throws both ways through libpagmo), and the loader
+# gives the shared copy the program's terminate handler (problems/module_loader.cpp).
+# Left as it is: each copy counts the exceptions in flight on its own thread for itself, so
+# after one thrown by one copy is caught by the other (NLopt's and Ipopt's callbacks catch
+# what a Problem throws; the program catches pagmo's refusals) std::uncaught_exceptions()
+# is off by one. Nothing in truckopt reads it; libstdc++'s stream sentries skip the flush
+# of a unit-buffered stream while it is not 0, which for the standard streams, written
+# through to stdio, changes nothing. libgcc_s stays shared: one unwinder for the whole
+# process. Not with the sanitizers, whose runtimes take over what the shared one provides.
 option(TRUCKOPT_STATIC_CXX_RUNTIME "The truckopt program links libstdc++ statically" ON)
 function(truckopt_static_cxx_runtime target)
   if(TRUCKOPT_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"

@@ -17,7 +17,7 @@ target_link_libraries(truckopt_problems PUBLIC truckopt_objectives Threads::Thre
 # executables, opened on first use (module_loader.hpp): libpagmo's start-up would cost
 # every process 50 ms, Ipopt's, Ceres's and OpenMPI's 7 ms together, even NLopt's single
 # library 0.2 ms. The modules resolve
-# the program's symbols from the executable (CMAKE_ENABLE_EXPORTS at the top level).
+# the program's symbols from the executable (cmake/program_exports.list).
 function(truckopt_module name)
   add_library(${name} MODULE ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <exception>
 #include <stdexcept>
 
 #include "calibration.hpp"
@@ -35,6 +36,13 @@ void* module_symbol(const std::string& file, const char* entry, const char* need
   if (!handle)
     throw std::runtime_error(std::string(needed_for) + " needs the module " + beside + ", which did not load: " +
                              dlerror());
+  // A program that carries its own C++ runtime (cmake/archives_in_executables.cmake) meets
+  // the shared one here, brought by the module's libraries: that copy gets the program's
+  // terminate handler too, so that an exception escaping a thread of theirs ends the run in
+  // one line as well. (Where both are one runtime this sets the handler it already has.)
+  using SetTerminate = std::terminate_handler (*)(std::terminate_handler) noexcept;
+  if (const auto set = reinterpret_cast<SetTerminate>(dlsym(handle, "_ZSt13set_terminatePFvvE")))
+    set(std::get_terminate());
   void* symbol = dlsym(handle, entry);
   if (!symbol) throw std::runtime_error(beside + ": no entry point " + entry);
   return symbol;

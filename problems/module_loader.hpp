@@ -4,7 +4,7 @@
 // (calibration.hpp) and OpenMPI (mpi_evaluation.hpp). Linked into every process, their 36 libraries' loading
 // and page faults cost each one 7 ms (`truckopt --help` took 13.6 ms with them, 5.5
 // without; a `truckopt simulate` 49 ms, 39 without), and libpagmo 50 ms more. A module resolves the program's own symbols from the executable that opened it
-// (executables export theirs: CMAKE_ENABLE_EXPORTS), so its code defines only what is
+// (executables export truckopt's: cmake/program_exports.list), so its code defines only what is
 // its own: a module's functions sit in an anonymous namespace behind its extern "C" entry.
 #pragma once
 

@@ -3,6 +3,7 @@
 #include "nlopt_solver.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace truckopt {
 

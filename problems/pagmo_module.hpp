@@ -2,7 +2,7 @@
 // shared module libtruckopt_pagmo.so, beside the executable, opened on first use, so
 // that a process which traces no front never loads libpagmo (its start-up costs about
 // 50 ms: serialisation types registered by the hundred). The module resolves the Problem
-// machinery from the executable, which exports its symbols (CMAKE_ENABLE_EXPORTS).
+// machinery from the executable, which exports truckopt's symbols (cmake/program_exports.list).
 #pragma once
 
 #include <memory>

@@ -84,6 +84,12 @@ if(SQLITE3)
   set_tests_properties(Durability.KilledOptimisationResumesWithNothingLost PROPERTIES LABELS slow)
 endif()
 
+# What the programs offer the modules they open: truckopt's symbols only (tests/program_exports.sh).
+add_test(NAME Program.ExportsTruckoptsSymbolsOnly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/program_exports.sh $<TARGET_FILE:truckopt>
+                 $<TARGET_FILE:truckopt_problems_tests> $<TARGET_FILE:truckopt_design_tests>)
+set_tests_properties(Program.ExportsTruckoptsSymbolsOnly PROPERTIES LABELS fast)
+
 # Hostile inputs end to end (tests/hostile_inputs.sh, issue 16): each class of fault the
 # issue names, refused with its exit code (2 input, 1 run failure) in one line naming the
 # file or option, no folder left behind, every command under ulimit -v and a timeout. The

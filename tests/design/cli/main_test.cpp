@@ -2,6 +2,8 @@
 // command, is one line on stderr with exit code 2, and no output folder is made.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <cstdlib>
@@ -81,7 +83,7 @@ TEST(Main, AWordThatIsNoCommandIsNamedWithTheClosestCommand) {
 // help still lists all fifteen, and a command's help its own options.
 std::string help_of(const std::string& args, const testing::TempFolder& dir) {
   const std::string file = (dir / "help.txt").string();
-  const int status = std::system((std::string(TRUCKOPT_EXE) + " " + args + " > " + file + " 2>&1").c_str());
+  const int status = std::system(("'" + std::string(TRUCKOPT_EXE) + "' " + args + " > '" + file + "' 2>&1").c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << args;
   std::ifstream in(file);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
