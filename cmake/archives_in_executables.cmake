@@ -52,8 +52,8 @@ endfunction()
 # of GCC 12) share what the C library holds (malloc, stdio, threads); exceptions and types
 # cross between them by name (libstdc++ compares type_info names:
 # __GXX_MERGED_TYPEINFO_NAMES is 0 on GNU/Linux; tests/problems/pagmo_solver_test.cpp
-# throws both ways through libpagmo), and the loader
-# gives the shared copy the program's terminate handler (problems/module_loader.cpp).
+# throws both ways through libpagmo), and the loader gives the shared copy the program's
+# terminate handler (problems/module_loader.cpp).
 # Left as it is: each copy counts the exceptions in flight on its own thread for itself, so
 # after one thrown by one copy is caught by the other (NLopt's and Ipopt's callbacks catch
 # what a Problem throws; the program catches pagmo's refusals) std::uncaught_exceptions()

@@ -39,9 +39,17 @@ void* module_symbol(const std::string& file, const char* entry, const char* need
   // A program that carries its own C++ runtime (cmake/archives_in_executables.cmake) meets
   // the shared one here, brought by the module's libraries: that copy gets the program's
   // terminate handler too, so that an exception escaping a thread of theirs ends the run in
-  // one line as well. (Where both are one runtime this sets the handler it already has.)
+  // one line as well (saying only that an internal error ended it: the handler runs on the
+  // program's copy, which does not see the other's exception). A program that set none
+  // (the tests) leaves the other copy its own, which names the exception. Where both are
+  // one runtime this sets the handler it already has.
   using SetTerminate = std::terminate_handler (*)(std::terminate_handler) noexcept;
-  if (const auto set = reinterpret_cast<SetTerminate>(dlsym(handle, "_ZSt13set_terminatePFvvE")))
+#if defined(__GLIBCXX__)
+  const bool own_handler = std::get_terminate() != &__gnu_cxx::__verbose_terminate_handler;
+#else
+  const bool own_handler = true;
+#endif
+  if (const auto set = reinterpret_cast<SetTerminate>(dlsym(handle, "_ZSt13set_terminatePFvvE")); set && own_handler)
     set(std::get_terminate());
   void* symbol = dlsym(handle, entry);
   if (!symbol) throw std::runtime_error(beside + ": no entry point " + entry);

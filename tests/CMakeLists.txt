@@ -84,9 +84,12 @@ if(SQLITE3)
   set_tests_properties(Durability.KilledOptimisationResumesWithNothingLost PROPERTIES LABELS slow)
 endif()
 
-# What the programs offer the modules they open: truckopt's symbols only (tests/program_exports.sh).
+# What the programs offer the modules they open: truckopt's symbols, none of the shared C++
+# runtime's (tests/program_exports.sh).
+execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE TRUCKOPT_LIBSTDCXX
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
 add_test(NAME Program.ExportsTruckoptsSymbolsOnly
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/program_exports.sh $<TARGET_FILE:truckopt>
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/program_exports.sh ${TRUCKOPT_LIBSTDCXX} $<TARGET_FILE:truckopt>
                  $<TARGET_FILE:truckopt_problems_tests> $<TARGET_FILE:truckopt_design_tests>)
 set_tests_properties(Program.ExportsTruckoptsSymbolsOnly PROPERTIES LABELS fast)
 
