@@ -62,9 +62,13 @@ endfunction()
 # through to stdio, changes nothing. libgcc_s stays shared: one unwinder for the whole
 # process. Not with the sanitizers, whose runtimes take over what the shared one provides.
 option(TRUCKOPT_STATIC_CXX_RUNTIME "The truckopt program links libstdc++ statically" ON)
+set(TRUCKOPT_CARRIES_CXX_RUNTIME OFF)  # whether it does in this build
+if(TRUCKOPT_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize")
+  set(TRUCKOPT_CARRIES_CXX_RUNTIME ON)
+endif()
 function(truckopt_static_cxx_runtime target)
-  if(TRUCKOPT_STATIC_CXX_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
-     AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize")
+  if(TRUCKOPT_CARRIES_CXX_RUNTIME)
     target_link_options(${target} PRIVATE -static-libstdc++ LINKER:--exclude-libs,libstdc++.a)
   endif()
 endfunction()

@@ -84,14 +84,18 @@ if(SQLITE3)
   set_tests_properties(Durability.KilledOptimisationResumesWithNothingLost PROPERTIES LABELS slow)
 endif()
 
-# What the programs offer the modules they open: truckopt's symbols, none of the shared C++
-# runtime's (tests/program_exports.sh).
-execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE TRUCKOPT_LIBSTDCXX
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-add_test(NAME Program.ExportsTruckoptsSymbolsOnly
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/program_exports.sh ${TRUCKOPT_LIBSTDCXX} $<TARGET_FILE:truckopt>
-                 $<TARGET_FILE:truckopt_problems_tests> $<TARGET_FILE:truckopt_design_tests>)
-set_tests_properties(Program.ExportsTruckoptsSymbolsOnly PROPERTIES LABELS fast)
+# What the programs that carry their own C++ runtime offer the modules they open:
+# truckopt's symbols, none of the shared runtime's (tests/program_exports.sh). A program
+# linked with the shared runtime (the sanitizers' builds) exports its definitions of what
+# libstdc++.so also defines, as the linker must for one runtime's interposition: no test.
+if(TRUCKOPT_CARRIES_CXX_RUNTIME)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE TRUCKOPT_LIBSTDCXX
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  add_test(NAME Program.ExportsTruckoptsSymbolsOnly
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/program_exports.sh ${TRUCKOPT_LIBSTDCXX} $<TARGET_FILE:truckopt>
+                   $<TARGET_FILE:truckopt_problems_tests> $<TARGET_FILE:truckopt_design_tests>)
+  set_tests_properties(Program.ExportsTruckoptsSymbolsOnly PROPERTIES LABELS fast)
+endif()
 
 # Hostile inputs end to end (tests/hostile_inputs.sh, issue 16): each class of fault the
 # issue names, refused with its exit code (2 input, 1 run failure) in one line naming the
