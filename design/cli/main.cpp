@@ -313,11 +313,13 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     // A word that is no command: CLI11 says only that a command is required.
-    std::vector<std::string> commands;
-    for (const Command& c : kCommands) commands.push_back(c.name);
     if (!named && argc > 1 && argv[1][0] != '-') {
+      std::vector<std::string> commands;
       std::string list;
-      for (const std::string& c : commands) list += (list.empty() ? "" : ", ") + c;
+      for (const Command& c : kCommands) {
+        commands.push_back(c.name);
+        list += (list.empty() ? "" : ", ") + commands.back();
+      }
       std::cerr << "truckopt: '" << argv[1] << "' is not a command" << truckopt::did_you_mean(argv[1], commands)
                 << " (expected one of " << list << ")\n";
       return 2;
