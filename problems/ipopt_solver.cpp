@@ -1,6 +1,7 @@
 // The Ipopt module, libtruckopt_ipopt.so (module_loader.hpp).
 #include "ipopt_solver.hpp"
 
+#include <exception>
 #include <stdexcept>
 
 #include <IpIpoptApplication.hpp>
@@ -95,18 +96,32 @@ class Nlp : public Ipopt::TNLP {
     best_.status.message = "ipopt status " + std::to_string(best_.status.code);
   }
   OptimizeResult result() const { return best_; }
+  // What the problem threw (its store failing, say), which ended the solve: Ipopt catches
+  // it and returns a status only.
+  const std::exception_ptr& failure() const { return failure_; }
 
  private:
   struct Point {
     std::vector<double> x, fitness, jacobian;  // jacobian: (1 + m) x n, row-major
   };
 
+  // The problem's answer, or what it threw, remembered (Ipopt would keep a status only).
+  template <class Evaluate>
+  auto remembering_failure(Evaluate evaluate) {
+    try {
+      return evaluate();
+    } catch (...) {
+      failure_ = std::current_exception();
+      throw;
+    }
+  }
+
   // The fitness at x (and, on request, its central-difference Jacobian, with one-sided
   // differences at the bounds), remembered for the callbacks that follow at the same x.
   const Point& at(const Number* xp, bool with_jacobian = false) {
     const std::vector<double> x(xp, xp + n_);
     if (x != last_.x) {
-      last_ = Point{x, p_.fitness(x), {}};
+      last_ = Point{x, remembering_failure([&] { return p_.fitness(x); }), {}};
       ++best_.evaluations;
       double violation = 0.0;
       for (std::size_t j = 1; j < last_.fitness.size(); ++j) violation += std::max(0.0, last_.fitness[j]);
@@ -130,7 +145,7 @@ class Nlp : public Ipopt::TNLP {
         probes.push_back(down);
       }
       // One batch: the problem runs the probes in parallel (threads, or MPI ranks).
-      const std::vector<Evaluation> probed = p_.batch_fitness(probes);
+      const std::vector<Evaluation> probed = remembering_failure([&] { return p_.batch_fitness(probes); });
       std::vector<std::vector<double>> values;
       for (const Evaluation& e : probed) values.push_back(e.fitness);
       best_.evaluations += static_cast<int>(probes.size());
@@ -143,6 +158,7 @@ class Nlp : public Ipopt::TNLP {
   }
 
   const Problem& p_;
+  std::exception_ptr failure_;
   std::vector<double> x0_, lower_, upper_;
   IpoptOptions o_;
   std::size_t n_ = 0, m_ = 0;
@@ -165,6 +181,7 @@ OptimizeResult minimize(const Problem& problem, const std::vector<double>& x0, c
     return r;
   }
   app->OptimizeTNLP(nlp);
+  if (nlp->failure()) std::rethrow_exception(nlp->failure());
   return nlp->result();
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 
 #include <nlopt.hpp>
@@ -36,13 +37,21 @@ struct Context {
   // The last fitness, shared by the objective and the constraint callbacks (NLopt calls
   // the objective first at each point).
   std::vector<double> last_x, last_fitness;
+  // What the problem threw (its store failing, say). NLopt's C++ interface stops on it but
+  // keeps only "nlopt failure": kept here and rethrown once NLopt has returned.
+  std::exception_ptr failure;
 
   const std::vector<double>& fitness_at(const std::vector<double>& x_raw) {
     std::vector<double> x(x_raw.size());
     for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x_raw[i], lower[i], upper[i]);
     if (x != last_x) {
+      try {
+        last_fitness = problem->fitness(x);
+      } catch (...) {
+        failure = std::current_exception();
+        throw;
+      }
       last_x = x;
-      last_fitness = problem->fitness(x);
       ++best.evaluations;
       double violation = 0.0;
       for (std::size_t i = 1; i < last_fitness.size(); ++i) violation += std::max(0.0, last_fitness[i]);
@@ -82,7 +91,7 @@ double constraint(const std::vector<double>& x, std::vector<double>&, void* data
 // The options are checked by minimize_nlopt (nlopt_solver.cpp) before the module opens.
 OptimizeResult minimize(const Problem& problem, std::vector<double> x0, const NloptOptions& o) {
   const auto [lower, upper] = problem.get_bounds();
-  Context c{&problem, &o, lower, upper, {}, std::numeric_limits<double>::infinity(), {}, {}};
+  Context c{&problem, &o, lower, upper, {}, std::numeric_limits<double>::infinity(), {}, {}, {}};
   nlopt::srand(o.seed);
   nlopt::opt opt(nlopt_id(o.algorithm), static_cast<unsigned>(x0.size()));
   opt.set_lower_bounds(lower);
@@ -125,6 +134,7 @@ OptimizeResult minimize(const Problem& problem, std::vector<double> x0, const Nl
   } catch (const std::exception& e) {
     status = {T::failed, nlopt::FAILURE, e.what()};
   }
+  if (c.failure) std::rethrow_exception(c.failure);
   return c.best;
 }
 

@@ -554,6 +554,36 @@ check_lock() {
 check_lock
 
 # ---------------------------------------------------------------------------------------
+# store: an optimisation whose evaluation database cannot grow (a full disk, here a file
+# size limit of 128 KiB, a few evaluations in) ends with the database's error, keeps the
+# evaluations it has (for --resume) and reports no result: the solvers' callbacks once
+# kept only their own status ("nlopt failure") and the run wrote a best design
+# ---------------------------------------------------------------------------------------
+check_store_full() {
+  begin_case
+  study store-full opt 's/max_evaluations: 6/max_evaluations: 40/'
+  stdout=$logs/$n.out err=$logs/$n.err
+  (cd "$cwd" && trap '' XFSZ && ulimit -v "$vmem_kb" && ulimit -f 128 &&
+     exec timeout -k 5 "$time_limit" "$exe" optimize "$w/store-full.yaml" --out "$out" --no-figures) \
+    > "$stdout" 2> "$err" < /dev/null
+  rc=$?
+  check_exit "1|2"
+  local last
+  last=$(tail -n 1 "$err")
+  [[ $last == "truckopt: "*"evaluations.db"* ]] || fail "the last line does not name evaluations.db"
+  local f
+  for f in summary.json best.yaml history.csv before_after.csv; do
+    [ ! -e "$out/$f" ] || fail "$f written after the store failed"
+  done
+  [ -f "$out/evaluations.db" ] || fail "the evaluations made are not kept"
+  check_no_partial
+  check_no_internals
+  check_cwd_untouched
+  record store "optimize whose evaluation database cannot grow"
+}
+check_store_full
+
+# ---------------------------------------------------------------------------------------
 # reuse: an output folder written again by another command
 # REUSE RULE (being decided, issue 16 "Reusing an output folder"): for now this checks only
 # that a rerun into the same folder leaves no file of the previous run that the new run

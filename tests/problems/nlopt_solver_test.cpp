@@ -154,5 +154,47 @@ TEST(Ipopt, SolvesHs21) {
   EXPECT_NEAR(r.x[1], 0.0, 1e-3);
 }
 
+// A problem whose evaluation store fails at its `fail_at`-th evaluation (a full disk, say).
+struct FailingStore : BoundedQuadratic {
+  explicit FailingStore(int fail_at) : fail_at(fail_at) {}
+  int fail_at;
+  mutable int calls = 0;
+  std::vector<double> fitness(const std::vector<double>& x) const override {
+    if (++calls == fail_at) throw std::runtime_error("evaluations.db: database or disk is full");
+    return BoundedQuadratic::fitness(x);
+  }
+};
+
+// What the problem throws ends the optimisation with its own message, not a solver status:
+// NLopt's C++ interface kept only "nlopt failure" and Ipopt a status, and the run went on
+// to report a result.
+TEST(SolverFailure, WhatAProblemThrowsUnderNloptReachesTheCaller) {
+  for (NloptAlgorithm a : {NloptAlgorithm::bobyqa, NloptAlgorithm::cobyla, NloptAlgorithm::mlsl}) {
+    NloptOptions o;
+    o.algorithm = a;
+    const FailingStore p(5);
+    try {
+      minimize_nlopt(p, {0.5, 0.5, 0.5}, o);
+      ADD_FAILURE() << to_string(a) << ": returned";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "evaluations.db: database or disk is full") << to_string(a);
+    }
+    EXPECT_EQ(p.calls, 5) << to_string(a) << ": no evaluation after the failure";
+  }
+}
+
+TEST(SolverFailure, WhatAProblemThrowsUnderIpoptReachesTheCaller) {
+  // At the first point (the objective's callback) and among the first difference probes (a batch).
+  for (int fail_at : {1, 5}) {
+    const FailingStore p(fail_at);
+    try {
+      minimize_ipopt(p, {0.5, 0.5, 0.5}, IpoptOptions{});
+      ADD_FAILURE() << "returned, failing at evaluation " << fail_at;
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "evaluations.db: database or disk is full") << fail_at;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace truckopt
