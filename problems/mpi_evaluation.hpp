@@ -11,6 +11,7 @@
 // Every rank reads the study and builds the same problem; only rank 0 writes files.
 #pragma once
 
+#include "parallel.hpp"
 #include "problem.hpp"
 
 namespace truckopt {
@@ -31,9 +32,10 @@ class MpiSession {
 // Its destruction releases the other ranks (they return from serve_evaluations).
 class MpiProblem : public Problem {
  public:
-  // `threads`: the designs this rank evaluates at once (the problem's own threads).
+  // `threads`: the designs this rank evaluates at once (the problem's own threads), at
+  // most its cores (usable_threads).
   explicit MpiProblem(const Problem& inner, int threads = 1)
-      : inner_(inner), threads_(static_cast<std::size_t>(threads < 1 ? 1 : threads)) {}
+      : inner_(inner), threads_(static_cast<std::size_t>(usable_threads(threads))) {}
   ~MpiProblem() override;
   MpiProblem(const MpiProblem&) = delete;
   MpiProblem& operator=(const MpiProblem&) = delete;
@@ -52,8 +54,8 @@ class MpiProblem : public Problem {
   std::size_t threads_;
 };
 
-// The other ranks: take `threads` designs at a time of every batch rank 0 sends and
-// evaluate them, until it is done.
+// The other ranks: take `threads` designs at a time (at most their cores) of every batch
+// rank 0 sends and evaluate them, until it is done.
 void serve_evaluations(const Problem& inner, int threads = 1);
 
 // The module's table (MPI initialised and finished, this rank and the number of ranks, a

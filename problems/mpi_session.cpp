@@ -44,7 +44,7 @@ std::vector<Evaluation> MpiProblem::batch_fitness(const std::vector<std::vector<
 }
 
 void serve_evaluations(const Problem& inner, int threads) {
-  if (g_mpi) g_mpi->serve(inner, threads);
+  if (g_mpi) g_mpi->serve(inner, usable_threads(threads));
 }
 
 }  // namespace truckopt

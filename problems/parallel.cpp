@@ -1,5 +1,7 @@
 #include "parallel.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -8,6 +10,12 @@
 #include <vector>
 
 namespace truckopt {
+
+int usable_threads(int threads) {
+  cpu_set_t allowed;
+  const int cores = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? CPU_COUNT(&allowed) : threads;
+  return std::max(1, std::min(threads, cores));
+}
 
 void parallel_for(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
   std::atomic<std::size_t> next{0};
@@ -24,7 +32,7 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
       }
     }
   };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(count)));
+  const int n = std::max(1, std::min<int>(usable_threads(threads), static_cast<int>(count)));
   std::vector<std::thread> pool;
   for (int i = 1; i < n; ++i) pool.emplace_back(worker);
   worker();

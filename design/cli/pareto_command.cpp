@@ -14,6 +14,7 @@
 #include "output/evaluation_db.hpp"
 #include "mpi_evaluation.hpp"
 #include "pagmo_solver.hpp"
+#include "parallel.hpp"
 #include "output/html_report.hpp"
 #include "output/run_directory.hpp"
 #include "input/study.hpp"
@@ -223,7 +224,7 @@ int run_pareto(const ParetoArgs& a) {
     j["hypervolume_units"] = "of the minimised objectives: -critical speed in m/s, curving metrics / baseline";
     j["evaluations"] = {{"asked", front.evaluations}, {"computed", cached.computed()},
                         {"reused", cached.reused()}, {"mpi_ranks", MpiSession::size()},
-                        {"threads_per_rank", s.setup->threads}};
+                        {"threads_per_rank", usable_threads(s.setup->threads)}};
     j["front_size"] = front.f.size();
     j["marked"] = marked;
     j["baseline"] = design_json(s, s.setup->space.baseline_unit(), baseline);
