@@ -96,8 +96,7 @@ class Nlp : public Ipopt::TNLP {
     best_.status.message = "ipopt status " + std::to_string(best_.status.code);
   }
   OptimizeResult result() const { return best_; }
-  // What the problem threw (its store failing, say), which ended the solve: Ipopt catches
-  // it and returns a status only.
+  // What the problem threw, which ended the solve (see at).
   const std::exception_ptr& failure() const { return failure_; }
 
  private:
@@ -105,11 +104,13 @@ class Nlp : public Ipopt::TNLP {
     std::vector<double> x, fitness, jacobian;  // jacobian: (1 + m) x n, row-major
   };
 
-  // The problem's answer, or what it threw, remembered (Ipopt would keep a status only).
-  template <class Evaluate>
-  auto remembering_failure(Evaluate evaluate) {
+  // The fitness at x (and, on request, its Jacobian), or what the problem threw (its store
+  // failing, say): Ipopt catches it and would keep a status only. Kept for minimize to
+  // rethrow, and thrown again at every call after it.
+  const Point& at(const Number* xp, bool with_jacobian = false) {
+    if (failure_) std::rethrow_exception(failure_);
     try {
-      return evaluate();
+      return evaluate_at(xp, with_jacobian);
     } catch (...) {
       failure_ = std::current_exception();
       throw;
@@ -118,10 +119,10 @@ class Nlp : public Ipopt::TNLP {
 
   // The fitness at x (and, on request, its central-difference Jacobian, with one-sided
   // differences at the bounds), remembered for the callbacks that follow at the same x.
-  const Point& at(const Number* xp, bool with_jacobian = false) {
+  const Point& evaluate_at(const Number* xp, bool with_jacobian) {
     const std::vector<double> x(xp, xp + n_);
     if (x != last_.x) {
-      last_ = Point{x, remembering_failure([&] { return p_.fitness(x); }), {}};
+      last_ = Point{x, p_.fitness(x), {}};
       ++best_.evaluations;
       double violation = 0.0;
       for (std::size_t j = 1; j < last_.fitness.size(); ++j) violation += std::max(0.0, last_.fitness[j]);
@@ -145,7 +146,7 @@ class Nlp : public Ipopt::TNLP {
         probes.push_back(down);
       }
       // One batch: the problem runs the probes in parallel (threads, or MPI ranks).
-      const std::vector<Evaluation> probed = remembering_failure([&] { return p_.batch_fitness(probes); });
+      const std::vector<Evaluation> probed = p_.batch_fitness(probes);
       std::vector<std::vector<double>> values;
       for (const Evaluation& e : probed) values.push_back(e.fitness);
       best_.evaluations += static_cast<int>(probes.size());

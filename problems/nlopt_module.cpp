@@ -38,19 +38,27 @@ struct Context {
   // the objective first at each point).
   std::vector<double> last_x, last_fitness;
   // What the problem threw (its store failing, say). NLopt's C++ interface stops on it but
-  // keeps only "nlopt failure": kept here and rethrown once NLopt has returned.
+  // keeps only "nlopt failure": kept here and rethrown once NLopt has returned. The first
+  // failure ends every call after it too: some methods ask on before they stop (CRS2 its
+  // whole first population, DIRECT-L one more point).
   std::exception_ptr failure;
 
-  const std::vector<double>& fitness_at(const std::vector<double>& x_raw) {
+  const std::vector<double>& fitness_at(const std::vector<double>& x) {
+    if (failure) std::rethrow_exception(failure);
+    try {
+      return evaluate_at(x);
+    } catch (...) {
+      failure = std::current_exception();
+      throw;
+    }
+  }
+
+ private:
+  const std::vector<double>& evaluate_at(const std::vector<double>& x_raw) {
     std::vector<double> x(x_raw.size());
     for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x_raw[i], lower[i], upper[i]);
     if (x != last_x) {
-      try {
-        last_fitness = problem->fitness(x);
-      } catch (...) {
-        failure = std::current_exception();
-        throw;
-      }
+      last_fitness = problem->fitness(x);
       last_x = x;
       ++best.evaluations;
       double violation = 0.0;

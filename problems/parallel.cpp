@@ -1,6 +1,7 @@
 #include "parallel.hpp"
 
 #include <sched.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,8 +13,10 @@
 namespace truckopt {
 
 int usable_threads(int threads) {
+  // The process's cores: its main thread's (whose id is the process's), which mpirun or
+  // taskset set, not those of a thread placed on one core (a SideThread).
   cpu_set_t allowed;
-  const int cores = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? CPU_COUNT(&allowed) : threads;
+  const int cores = sched_getaffinity(getpid(), sizeof allowed, &allowed) == 0 ? CPU_COUNT(&allowed) : threads;
   return std::max(1, std::min(threads, cores));
 }
 

@@ -557,7 +557,11 @@ check_lock
 # store: an optimisation whose evaluation database cannot grow (a full disk, here a file
 # size limit of 128 KiB, a few evaluations in) ends with the database's error, keeps the
 # evaluations it has (for --resume) and reports no result: the solvers' callbacks once
-# kept only their own status ("nlopt failure") and the run wrote a best design
+# kept only their own status ("nlopt failure") and the run wrote a best design. The limit
+# is met by SQLite's write-ahead log, about 16 KiB a committed evaluation (the database
+# itself holds all 41 in 32 KiB): the 6th evaluation here, the 41st near 700 KiB; at 68
+# KiB or less the baseline's, before the solver starts, which proves nothing, hence the
+# check that the solver's evaluations had begun
 # ---------------------------------------------------------------------------------------
 check_store_full() {
   begin_case
@@ -568,9 +572,11 @@ check_store_full() {
     > "$stdout" 2> "$err" < /dev/null
   rc=$?
   check_exit "1|2"
-  local last
+  local last evaluated
   last=$(tail -n 1 "$err")
   [[ $last == "truckopt: "*"evaluations.db"* ]] || fail "the last line does not name evaluations.db"
+  evaluated=$(grep -c '^truckopt: evaluation [0-9]*/' "$err")
+  [ "$evaluated" -ge 3 ] || fail "the store failed after $evaluated evaluations, not in the solver's"
   local f
   for f in summary.json best.yaml history.csv before_after.csv; do
     [ ! -e "$out/$f" ] || fail "$f written after the store failed"

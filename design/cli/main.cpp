@@ -103,7 +103,7 @@ Run regime_command(CLI::App& app) {
   c->add_option("--out", a->out, "output folder (default: a new folder under runs/)");
   c->add_option("--class", a->track_class, "FRA track class 1-5 of the perturbations and speeds (default 4)");
   c->add_option("--seed", a->seed, "seed of the hunting regime's random track (default 1)");
-  c->add_option("--threads", a->threads, "runs at once (default 2)");
+  c->add_option("--threads", a->threads, "runs at once, at most the cores (default 2)");
   return [a] { return truckopt::run_regime(*a); };
 }
 

@@ -155,45 +155,61 @@ TEST(Ipopt, SolvesHs21) {
 }
 
 // A problem whose evaluation store fails at its `fail_at`-th evaluation (a full disk, say).
-struct FailingStore : BoundedQuadratic {
+template <class Base>
+struct FailingStore : Base {
   explicit FailingStore(int fail_at) : fail_at(fail_at) {}
   int fail_at;
   mutable int calls = 0;
   std::vector<double> fitness(const std::vector<double>& x) const override {
     if (++calls == fail_at) throw std::runtime_error("evaluations.db: database or disk is full");
-    return BoundedQuadratic::fitness(x);
+    return Base::fitness(x);
   }
 };
+
+// Runs `minimize` on `p`: it must end with the problem's own exception, not a result, and
+// ask nothing after it.
+template <class Minimize, class P>
+void expect_the_failure(Minimize minimize, const P& p, const std::string& what) {
+  try {
+    minimize(p);
+    ADD_FAILURE() << what << ": returned";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "evaluations.db: database or disk is full") << what;
+  }
+  EXPECT_EQ(p.calls, p.fail_at) << what << ": evaluations after the failure";
+}
 
 // What the problem throws ends the optimisation with its own message, not a solver status:
 // NLopt's C++ interface kept only "nlopt failure" and Ipopt a status, and the run went on
 // to report a result.
 TEST(SolverFailure, WhatAProblemThrowsUnderNloptReachesTheCaller) {
-  for (NloptAlgorithm a : {NloptAlgorithm::bobyqa, NloptAlgorithm::cobyla, NloptAlgorithm::mlsl}) {
+  for (NloptAlgorithm a : {NloptAlgorithm::bobyqa, NloptAlgorithm::cobyla, NloptAlgorithm::sbplx,
+                           NloptAlgorithm::direct_l, NloptAlgorithm::crs2, NloptAlgorithm::isres,
+                           NloptAlgorithm::mlsl})
+    for (int fail_at : {1, 5, 30}) {  // MLSL: its sampling, then its local BOBYQA
+      NloptOptions o;
+      o.algorithm = a;
+      const std::string what = std::string(to_string(a)) + " failing at " + std::to_string(fail_at);
+      expect_the_failure([&](const auto& p) { minimize_nlopt(p, {0.5, 0.5, 0.5}, o); },
+                         FailingStore<BoundedQuadratic>(fail_at), what);
+    }
+  // The constraint's callback too (COBYLA and ISRES ask it after the objective).
+  for (NloptAlgorithm a : {NloptAlgorithm::cobyla, NloptAlgorithm::isres}) {
     NloptOptions o;
     o.algorithm = a;
-    const FailingStore p(5);
-    try {
-      minimize_nlopt(p, {0.5, 0.5, 0.5}, o);
-      ADD_FAILURE() << to_string(a) << ": returned";
-    } catch (const std::runtime_error& e) {
-      EXPECT_STREQ(e.what(), "evaluations.db: database or disk is full") << to_string(a);
-    }
-    EXPECT_EQ(p.calls, 5) << to_string(a) << ": no evaluation after the failure";
+    expect_the_failure([&](const auto& p) { minimize_nlopt(p, {10.0, 5.0}, o); }, FailingStore<Hs21>(7),
+                       std::string(to_string(a)) + " on Hs21");
   }
 }
 
 TEST(SolverFailure, WhatAProblemThrowsUnderIpoptReachesTheCaller) {
-  // At the first point (the objective's callback) and among the first difference probes (a batch).
-  for (int fail_at : {1, 5}) {
-    const FailingStore p(fail_at);
-    try {
-      minimize_ipopt(p, {0.5, 0.5, 0.5}, IpoptOptions{});
-      ADD_FAILURE() << "returned, failing at evaluation " << fail_at;
-    } catch (const std::runtime_error& e) {
-      EXPECT_STREQ(e.what(), "evaluations.db: database or disk is full") << fail_at;
-    }
-  }
+  // At the first point (the objective's callback), among the first difference probes (a
+  // batch) and later on.
+  for (int fail_at : {1, 5, 30})
+    expect_the_failure([](const auto& p) { minimize_ipopt(p, {0.5, 0.5, 0.5}, IpoptOptions{}); },
+                       FailingStore<BoundedQuadratic>(fail_at), "failing at " + std::to_string(fail_at));
+  expect_the_failure([](const auto& p) { minimize_ipopt(p, {10.0, 5.0}, IpoptOptions{}); }, FailingStore<Hs21>(9),
+                     "Hs21");
 }
 
 }  // namespace

@@ -26,9 +26,37 @@ TEST(UsableThreads, AreTheThreadsAskedUpToTheCoresAllowed) {
   EXPECT_EQ(usable_threads(cores + 7), cores);
 }
 
-// As under mpirun, which binds each of two ranks to a core: one thread, the caller's.
+// As under mpirun, which binds each of two ranks to a core: one thread, the caller's. The
+// process's cores are its main thread's (this test's), pinned here and given back.
 TEST(UsableThreads, OnOneCoreThePoolRunsOnTheCallersThreadAlone) {
-  std::thread bound([] {
+  cpu_set_t allowed, one;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const int usable = usable_threads(4);
+  std::mutex m;
+  std::set<std::thread::id> ran_on;
+  int runs = 0;
+  parallel_for(20, 4, [&](std::size_t) {
+    const std::lock_guard<std::mutex> lock(m);
+    ran_on.insert(std::this_thread::get_id());
+    ++runs;
+  });
+  ASSERT_EQ(sched_setaffinity(0, sizeof allowed, &allowed), 0);
+  EXPECT_EQ(usable, 1);
+  EXPECT_EQ(runs, 20);
+  EXPECT_EQ(ran_on, std::set<std::thread::id>{std::this_thread::get_id()});
+}
+
+// A thread placed on one core (a SideThread) still runs the process's threads.
+TEST(UsableThreads, AreTheProcesssNotThoseOfAThreadPlacedOnOneCore) {
+  const int process = usable_threads(1000);
+  std::thread placed([&] {
     cpu_set_t allowed, one;
     ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
     CPU_ZERO(&one);
@@ -38,19 +66,9 @@ TEST(UsableThreads, OnOneCoreThePoolRunsOnTheCallersThreadAlone) {
         break;
       }
     ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);  // this thread only
-    EXPECT_EQ(usable_threads(4), 1);
-    std::mutex m;
-    std::set<std::thread::id> ran_on;
-    int runs = 0;
-    parallel_for(20, 4, [&](std::size_t) {
-      const std::lock_guard<std::mutex> lock(m);
-      ran_on.insert(std::this_thread::get_id());
-      ++runs;
-    });
-    EXPECT_EQ(runs, 20);
-    EXPECT_EQ(ran_on, std::set<std::thread::id>{std::this_thread::get_id()});
+    EXPECT_EQ(usable_threads(1000), process);
   });
-  bound.join();
+  placed.join();
 }
 
 }  // namespace
