@@ -1,7 +1,7 @@
 // The Ipopt module, libtruckopt_ipopt.so (module_loader.hpp).
 #include "ipopt_solver.hpp"
+#include "first_failure.hpp"
 
-#include <exception>
 #include <stdexcept>
 
 #include <IpIpoptApplication.hpp>
@@ -96,25 +96,16 @@ class Nlp : public Ipopt::TNLP {
     best_.status.message = "ipopt status " + std::to_string(best_.status.code);
   }
   OptimizeResult result() const { return best_; }
-  // What the problem threw, which ended the solve (see at).
-  const std::exception_ptr& failure() const { return failure_; }
+  // What the problem threw, which ended the solve: Ipopt catches it and keeps a status.
+  void rethrow_failure() const { failure_.rethrow(); }
 
  private:
   struct Point {
     std::vector<double> x, fitness, jacobian;  // jacobian: (1 + m) x n, row-major
   };
 
-  // The fitness at x (and, on request, its Jacobian), or what the problem threw (its store
-  // failing, say): Ipopt catches it and would keep a status only. Kept for minimize to
-  // rethrow, and thrown again at every call after it.
   const Point& at(const Number* xp, bool with_jacobian = false) {
-    if (failure_) std::rethrow_exception(failure_);
-    try {
-      return evaluate_at(xp, with_jacobian);
-    } catch (...) {
-      failure_ = std::current_exception();
-      throw;
-    }
+    return failure_.guard([&]() -> const Point& { return evaluate_at(xp, with_jacobian); });
   }
 
   // The fitness at x (and, on request, its central-difference Jacobian, with one-sided
@@ -159,7 +150,7 @@ class Nlp : public Ipopt::TNLP {
   }
 
   const Problem& p_;
-  std::exception_ptr failure_;
+  FirstFailure failure_;
   std::vector<double> x0_, lower_, upper_;
   IpoptOptions o_;
   std::size_t n_ = 0, m_ = 0;
@@ -182,7 +173,7 @@ OptimizeResult minimize(const Problem& problem, const std::vector<double>& x0, c
     return r;
   }
   app->OptimizeTNLP(nlp);
-  if (nlp->failure()) std::rethrow_exception(nlp->failure());
+  nlp->rethrow_failure();
   return nlp->result();
 }
 

@@ -3,10 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <limits>
 
 #include <nlopt.hpp>
+
+#include "first_failure.hpp"
 
 namespace truckopt {
 namespace {
@@ -37,20 +38,10 @@ struct Context {
   // The last fitness, shared by the objective and the constraint callbacks (NLopt calls
   // the objective first at each point).
   std::vector<double> last_x, last_fitness;
-  // What the problem threw (its store failing, say). NLopt's C++ interface stops on it but
-  // keeps only "nlopt failure": kept here and rethrown once NLopt has returned. The first
-  // failure ends every call after it too: some methods ask on before they stop (CRS2 its
-  // whole first population, DIRECT-L one more point).
-  std::exception_ptr failure;
+  FirstFailure failure;  // NLopt's C++ interface would keep only "nlopt failure"
 
   const std::vector<double>& fitness_at(const std::vector<double>& x) {
-    if (failure) std::rethrow_exception(failure);
-    try {
-      return evaluate_at(x);
-    } catch (...) {
-      failure = std::current_exception();
-      throw;
-    }
+    return failure.guard([&]() -> const std::vector<double>& { return evaluate_at(x); });
   }
 
  private:
@@ -142,7 +133,7 @@ OptimizeResult minimize(const Problem& problem, std::vector<double> x0, const Nl
   } catch (const std::exception& e) {
     status = {T::failed, nlopt::FAILURE, e.what()};
   }
-  if (c.failure) std::rethrow_exception(c.failure);
+  c.failure.rethrow();
   return c.best;
 }
 

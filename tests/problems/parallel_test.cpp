@@ -18,6 +18,20 @@ int allowed_cores() {
   return CPU_COUNT(&allowed);
 }
 
+// Places the calling thread on the first of its cores; returns the cores it had.
+cpu_set_t pin_to_one_core() {
+  cpu_set_t allowed, one;
+  EXPECT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  EXPECT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  return allowed;
+}
+
 TEST(UsableThreads, AreTheThreadsAskedUpToTheCoresAllowed) {
   const int cores = allowed_cores();
   EXPECT_EQ(usable_threads(1), 1);
@@ -29,15 +43,7 @@ TEST(UsableThreads, AreTheThreadsAskedUpToTheCoresAllowed) {
 // As under mpirun, which binds each of two ranks to a core: one thread, the caller's. The
 // process's cores are its main thread's (this test's), pinned here and given back.
 TEST(UsableThreads, OnOneCoreThePoolRunsOnTheCallersThreadAlone) {
-  cpu_set_t allowed, one;
-  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
-  CPU_ZERO(&one);
-  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
-    if (CPU_ISSET(cpu, &allowed)) {
-      CPU_SET(cpu, &one);
-      break;
-    }
-  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  const cpu_set_t allowed = pin_to_one_core();
   const int usable = usable_threads(4);
   std::mutex m;
   std::set<std::thread::id> ran_on;
@@ -57,15 +63,7 @@ TEST(UsableThreads, OnOneCoreThePoolRunsOnTheCallersThreadAlone) {
 TEST(UsableThreads, AreTheProcesssNotThoseOfAThreadPlacedOnOneCore) {
   const int process = usable_threads(1000);
   std::thread placed([&] {
-    cpu_set_t allowed, one;
-    ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
-    CPU_ZERO(&one);
-    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
-      if (CPU_ISSET(cpu, &allowed)) {
-        CPU_SET(cpu, &one);
-        break;
-      }
-    ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);  // this thread only
+    pin_to_one_core();  // this thread only
     EXPECT_EQ(usable_threads(1000), process);
   });
   placed.join();
