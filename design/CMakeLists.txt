@@ -72,6 +72,7 @@ add_library(truckopt_design
   output/html_report.cpp
   output/key_numbers.cpp
   output/report.cpp
+  output/rounded_digits.cpp
   output/run_directory.cpp
   output/run_lock.cpp
   output/side_thread.cpp

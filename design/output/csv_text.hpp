@@ -1,12 +1,14 @@
 // The bulk of a run's text output, its time histories (1.6 MB a curve entry), written with
-// std::to_chars: the same digits as printf's "%.Nf" and "%.Ne", at a third of the cost of
-// fmt's precision formatting, which was a quarter of a whole `truckopt simulate`.
+// the same digits as printf's "%.Nf" and "%.Ne" (output/rounded_digits.hpp): 20 ns a number
+// against 60 for std::to_chars with a precision and three times that for fmt's.
 #pragma once
 
 #include <charconv>
 #include <string>
 #include <string_view>
 #include <utility>
+
+#include "output/rounded_digits.hpp"
 
 namespace truckopt {
 
@@ -49,7 +51,7 @@ class CsvText {
   CsvText& number(double v, std::chars_format format, int digits) {
     separate();
     char buffer[400];  // fixed format of 1e308 with its digits
-    const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, v, format, digits);
+    const std::to_chars_result r = to_chars_rounded(buffer, buffer + sizeof buffer, v, format, digits);
     text_.append(buffer, r.ptr);
     return *this;
   }
