@@ -1,6 +1,8 @@
 #include "cli/simulate_command.hpp"
 #include "cli/failure.hpp"
 
+#include <malloc.h>
+
 #include <iostream>
 
 #include <fmt/format.h>
@@ -48,6 +50,11 @@ int run_simulate(const SimulateArgs& args) {
   }
 
   try {
+    // One run, and the side threads below: they allocate from the main thread's heap
+    // (huge-page backed, main.cpp) rather than each from an arena of 4 kB pages of its own,
+    // 0.2-0.8 ms (3 %) of a default simulate (bench/README.md, eleventh pass). Not for the
+    // worker pools of the studies: one arena made a front's threads wait on it (1.7 %).
+    mallopt(M_ARENA_MAX, 1);
     const FreightCar car = c.make_car();
     if (!c.initial) {
       Workspace ws = car.make_workspace();
