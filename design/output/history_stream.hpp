@@ -1,7 +1,7 @@
 // A run's two time histories formatted and written into its folder while it goes on, on a
 // side thread (SideThread): a default curve entry's 5.5 ms of formatting and 0.4 ms of
 // writing hidden behind its 10 ms of simulation. The simulation hands over each output
-// sample as it is made (simulate's `output_samples`), into a ring of a few dozen; the side
+// sample as it is made (simulate's `output_samples`), into a ring of a few hundred; the side
 // thread formats them in batches and appends the text to the two files (PendingFile) as it
 // grows, and puts them in place as timeseries.csv and patches.csv when the run has ended.
 #pragma once
@@ -43,8 +43,10 @@ class StreamedHistories {
   void end_run(bool keep);
   void spill(bool all);  // appends the texts to the files: all of them, or once they are long
 
-  static constexpr std::size_t kBatch = 16;         // samples a wake-up: 40 wake-ups, not 600
-  static constexpr std::size_t kRing = 8 * kBatch;  // samples held: 0.4 MB, whatever the run
+  // Samples a wake-up: ten a default run. Each wake-up is a system call of the run's thread
+  // (a few microseconds on a VM); 16 a batch, 40 of them, were 0.5-1 % of a simulate.
+  static constexpr std::size_t kBatch = 64;
+  static constexpr std::size_t kRing = 4 * kBatch;  // samples held: 0.8 MB, whatever the run
   static constexpr std::size_t kSpill = 256u << 10; // bytes of a text appended at a time
   RunDirectory folder_;
   std::vector<Observation> ring_;  // sample n in slot n % kRing, from n's add until formatted

@@ -68,7 +68,7 @@ TEST(StreamedHistories, AShortRunsToo) {
 }
 
 // Samples handed over faster than they are formatted: the run's thread waits for room in
-// the ring (128 samples), and every sample is written once, in order.
+// the ring (256 samples), and every sample is written once, in order.
 TEST(StreamedHistories, ARingOfSamplesWaitsForTheSideThread) {
   SimulationResult r;
   {
