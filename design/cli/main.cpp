@@ -45,7 +45,7 @@ namespace {
 // The main heap grows once by 32 MB, and its 2 MB-aligned part is given to transparent huge
 // pages where the kernel grants them on request (the madvise mode, Debian's default). On
 // a virtual machine a page fault costs about 9 us: a `truckopt simulate` faulted 1,656
-// times, 593 with huge pages, and took 7-11 % less time (farm-bench, two runs of 21
+// times, 593 with huge pages, and took 7-11 % less time (paired runs, two sets of 21
 // pairs). With huge pages off, or another allocator (the sanitizers'), nothing changes.
 // The heap's part below the advised range is taken by one block that is never touched
 // (virtual memory only), so that allocations start in the huge pages. Before, the first
