@@ -101,7 +101,8 @@ Written fixed(char* p, char* last, double a, bool negative, int places) {
 std::to_chars_result to_chars_rounded(char* first, char* last, double v, std::chars_format format, int places) {
   // Subnormals fall to std::to_chars: they are out of the exact powers' reach anyway.
   const int kind = std::fpclassify(v);
-  if ((kind == FP_NORMAL || kind == FP_ZERO) && places >= 0 && places <= kMaxExactPower) {
+  // At most kMaxDigits places: each one's unit, 10^places, is then an integer in 64 bits.
+  if ((kind == FP_NORMAL || kind == FP_ZERO) && places >= 0 && places <= kMaxDigits) {
     const bool negative = std::signbit(v);
     Written written;
     if (format == std::chars_format::scientific) written = scientific(first, last, std::abs(v), negative, places);

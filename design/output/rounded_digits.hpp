@@ -3,7 +3,8 @@
 // `truckopt simulate`'s CPU time. The value is scaled by a power of ten in one rounding
 // and rounded to an integer; where that rounding could differ from the exact value's (within
 // a few ulps of a half, every exact tie among them), and for subnormals, powers of ten
-// beyond 10^22 and more than 15 digits, std::to_chars with the precision writes it.
+// beyond 10^22 and more than 15 digits or places, std::to_chars with the precision
+// writes it.
 #pragma once
 
 #include <charconv>

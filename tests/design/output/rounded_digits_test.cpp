@@ -26,7 +26,7 @@ std::string rounded(double v, std::chars_format format, int places) {
 
 // Every form the histories use and those around them, against std::to_chars's exact digits.
 void expect_as_exact(double v) {
-  for (int places = 0; places <= 16; ++places) {
+  for (int places = 0; places <= 24; ++places) {
     ASSERT_EQ(rounded(v, std::chars_format::scientific, places), exact(v, std::chars_format::scientific, places))
         << "scientific, " << places << " places";
     ASSERT_EQ(rounded(v, std::chars_format::fixed, places), exact(v, std::chars_format::fixed, places))
@@ -78,9 +78,9 @@ TEST(RoundedDigits, AreTheExactDigitsOfZerosLimitsAndTheNonFinite) {
 }
 
 TEST(RoundedDigits, RefuseABufferTooSmallAsToCharsDoes) {
-  char buffer[12];
-  for (double v : {-1.2345678e-100, 123.456, 9.9999999})
-    for (int size = 0; size <= 12; ++size)
+  char buffer[16];
+  for (double v : {-1.2345678e-100, 123.456, 9.9999999, -0.0, -4.75e-3, 6.02e23, 99999.99999999})
+    for (int size = 0; size <= 16; ++size)
       for (std::chars_format format : {std::chars_format::scientific, std::chars_format::fixed}) {
         const std::to_chars_result expected = std::to_chars(buffer, buffer + size, v, format, 6);
         const std::to_chars_result got = to_chars_rounded(buffer, buffer + size, v, format, 6);
