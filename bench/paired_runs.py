@@ -7,7 +7,9 @@ Each run's wall time is a monotonic clock read just before the process starts an
 after it is reaped, start-up and exit included; user and system seconds are the
 operating system's accounting of the finished child. The ratio A/B is taken pair by
 pair, so that a machine whose speed drifts during the call still gives a meaningful
-ratio. Quote medians: one slow or one lucky run must not move them.
+ratio. Quote medians: one slow or one lucky run must not move them. In each pair A runs
+first; each time includes Python's launch of the process (about a millisecond on a VM,
+the same for both), which draws a ratio far from 1 a little toward it.
 """
 import argparse
 import os

@@ -10,7 +10,9 @@ namespace truckopt {
 StreamedHistories::StreamedHistories(RunDirectory folder)
     : folder_(std::move(folder)), ring_(kRing), series_(timeseries_text(0)), patches_(patches_text(0)) {
   // Texts and ring are allocated here, on the caller's thread, in its heap: the side thread
-  // allocates only if a batch outgrows a text's room (its own arena would be fresh 4 kB pages).
+  // allocates only if the samples it formats at once outgrow a text's room (a ring's worth
+  // when it has fallen behind), in its own arena where the process has several (fresh 4 kB
+  // pages; simulate keeps one, simulate_command.cpp).
   series_.reserve(2 * kSpill);
   patches_.reserve(2 * kSpill);
   thread_.emplace([this] { format(); });
