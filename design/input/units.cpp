@@ -51,8 +51,13 @@ Unit parse_factor(const std::string& f) {
     name = f.substr(0, caret);
     const std::string p = f.substr(caret + 1);
     char* end = nullptr;
-    power = static_cast<int>(std::strtol(p.c_str(), &end, 10));
-    if (p.empty() || *end != '\0') throw std::invalid_argument("bad power in unit '" + f + "'");
+    const long read = std::strtol(p.c_str(), &end, 10);
+    // Units of mechanics need powers of a few; a power of billions overflowed the dimension's
+    // exponents (the fuzzer's "Pa^4554249058164262685").
+    constexpr long kMaxPower = 9;
+    if (p.empty() || *end != '\0' || read < -kMaxPower || read > kMaxPower)
+      throw std::invalid_argument("bad power in unit '" + f + "' (expected a whole power up to 9)");
+    power = static_cast<int>(read);
   } else if (!f.empty() && std::isdigit(static_cast<unsigned char>(f.back()))) {
     power = f.back() - '0';
     name = f.substr(0, f.size() - 1);

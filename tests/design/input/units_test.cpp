@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace truckopt {
 namespace {
@@ -45,6 +46,21 @@ TEST(ParseQuantity, RejectsUnknownUnitsAndNonNumbers) {
   EXPECT_THROW(parse_quantity("heavy", dim::mass), std::invalid_argument);
   EXPECT_THROW(parse_quantity("nan", dim::mass), std::invalid_argument);
   EXPECT_THROW(parse_quantity("1 ft^x", dim::length), std::invalid_argument);
+}
+
+// A power beyond those of mechanics is refused, not multiplied into the dimension's
+// integer exponents (which overflowed for the fuzzer's 4554249058164262685).
+TEST(ParseQuantity, RejectsPowersBeyondNine) {
+  EXPECT_DOUBLE_EQ(parse_quantity("1 m^9/m^8", dim::length), 1.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("3 ft^2/ft", dim::length), 3.0 * 0.3048);
+  for (const char* text : {"1 Pa^10", "1 Pa^4554249058164262685", "1 s^99999999999999999999"}) {
+    try {
+      parse_quantity(text, dim::pressure);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("a whole power up to 9"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
