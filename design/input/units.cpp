@@ -54,9 +54,11 @@ Unit parse_factor(const std::string& f) {
     const long read = std::strtol(p.c_str(), &end, 10);
     // Units of mechanics need powers of a few; a power of billions overflowed the dimension's
     // exponents (the fuzzer's "Pa^4554249058164262685").
+    // No sign reaches here: '-' separates factors (ft-lb), '/' divides.
     constexpr long kMaxPower = 9;
-    if (p.empty() || *end != '\0' || read < -kMaxPower || read > kMaxPower)
-      throw std::invalid_argument("bad power in unit '" + f + "' (expected a whole power up to 9)");
+    if (p.empty() || *end != '\0' || read < 0 || read > kMaxPower)
+      throw std::invalid_argument("bad power in unit '" + f + "' (expected a whole power up to " +
+                                  std::to_string(kMaxPower) + ")");
     power = static_cast<int>(read);
   } else if (!f.empty() && std::isdigit(static_cast<unsigned char>(f.back()))) {
     power = f.back() - '0';

@@ -41,7 +41,6 @@ void write_digits(char* end, std::uint64_t n, int count) {
 }
 
 using Written = std::optional<std::to_chars_result>;
-constexpr std::to_chars_result kTooSmall{nullptr, std::errc::value_too_large};
 
 // printf's "%.{places}e" of a >= 0, or nothing where this cannot tell the digits.
 Written scientific(char* p, char* last, double a, bool negative, int places) {
@@ -64,9 +63,10 @@ Written scientific(char* p, char* last, double a, bool negative, int places) {
       ++exponent;
     }
   }
-  const int e = std::abs(exponent);
-  const int exponent_digits = e >= 100 ? 3 : 2;
-  if (last - p < negative + 1 + (places > 0) + places + 2 + exponent_digits) return kTooSmall;
+  // Two digits: within the exact powers' reach the exponent lies in -22 .. 36.
+  const int e = std::abs(exponent), exponent_digits = 2;
+  if (last - p < negative + 1 + (places > 0) + places + 2 + exponent_digits)
+    return std::to_chars_result{last, std::errc::value_too_large};
   if (negative) *p++ = '-';
   write_digits(p + 1, integer / std::uint64_t(kExactPowers[places]), 1);
   ++p;
@@ -87,7 +87,8 @@ Written fixed(char* p, char* last, double a, bool negative, int places) {
   const std::uint64_t whole = integer / unit;
   int whole_digits = 1;
   for (std::uint64_t w = whole; w >= 10; w /= 10) ++whole_digits;
-  if (last - p < negative + whole_digits + (places > 0) + places) return kTooSmall;
+  if (last - p < negative + whole_digits + (places > 0) + places)
+    return std::to_chars_result{last, std::errc::value_too_large};
   if (negative) *p++ = '-';
   write_digits(p + whole_digits, whole, whole_digits);
   p += whole_digits;
@@ -107,7 +108,7 @@ std::to_chars_result to_chars_rounded(char* first, char* last, double v, std::ch
     Written written;
     if (format == std::chars_format::scientific) written = scientific(first, last, std::abs(v), negative, places);
     if (format == std::chars_format::fixed) written = fixed(first, last, std::abs(v), negative, places);
-    if (written) return written->ec == std::errc{} ? *written : std::to_chars_result{last, written->ec};
+    if (written) return *written;
   }
   return std::to_chars(first, last, v, format, places);
 }
