@@ -122,6 +122,14 @@ BdfOptions bdf_options(const StiffOptions& o) {
   for (int base : kWheelsetBase) rates(base, {kWsLateralRate, kWsYawRate, kWsSpinRate});
   for (int base : kTruckBase) rates(base, {kTrLateralRate, kTrYawRate, kTrWarpRate});
   rates(kCarbodyBase, {kCbLateralRate, kCbRollRate, kCbYawRate});
+  // Each position's derivative is its rate (equations_of_motion.cpp).
+  auto pairs = [&](int base, std::initializer_list<std::pair<int, int>> offsets) {
+    for (const auto& [q, v] : offsets) b.kinematic_pairs.emplace_back(base + q, base + v);
+  };
+  for (int base : kWheelsetBase) pairs(base, {{kWsLateral, kWsLateralRate}, {kWsYaw, kWsYawRate}});
+  for (int base : kTruckBase)
+    pairs(base, {{kTrLateral, kTrLateralRate}, {kTrYaw, kTrYawRate}, {kTrWarp, kTrWarpRate}});
+  pairs(kCarbodyBase, {{kCbLateral, kCbLateralRate}, {kCbRoll, kCbRollRate}, {kCbYaw, kCbYawRate}});
   return b;
 }
 

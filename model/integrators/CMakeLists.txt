@@ -5,7 +5,7 @@ find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
 find_library(SUNDIALS_SUNMATRIXDENSE sundials_sunmatrixdense REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 
-add_library(truckopt_integrators bdf.cpp)
+add_library(truckopt_integrators bdf.cpp newton_system.cpp)
 target_include_directories(truckopt_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(truckopt_integrators PRIVATE ${SUNDIALS_INCLUDE_DIR})
 truckopt_archive_in_executables(cvode ${SUNDIALS_CVODE} libsundials_cvode.a)

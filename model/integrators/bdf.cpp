@@ -1,5 +1,7 @@
 #include "bdf.hpp"
 
+#include "newton_system.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -10,43 +12,31 @@
 #include <cstdlib>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 
 namespace truckopt {
 
 namespace {
 
-// The Newton matrix I - gamma J factorised by Eigen's blocked partial-pivoting LU: for the
-// 46 states about five times faster than SUNDIALS' own dense LU, which took a third of a
-// curve entry.
-struct EigenLu {
-  explicit EigenLu(int n) : lu(n) {}
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-};
-
-SUNLinearSolver make_eigen_lu(SUNContext context, int n) {
+// CVODE's linear solver: the Newton system of newton_system.hpp, in place of CVODE's own
+// dense LU of all n states (and of Eigen's, a third of a curve entry's time before it).
+SUNLinearSolver make_newton_solver(SUNContext context, NewtonSystem* system) {
   SUNLinearSolver s = SUNLinSolNewEmpty(context);
   if (!s) return nullptr;
-  s->content = new EigenLu(n);
+  s->content = system;  // owned by Bdf::Sundials
   s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-  s->ops->setup = [](SUNLinearSolver self, SUNMatrix a) -> int {
-    auto& lu = static_cast<EigenLu*>(self->content)->lu;
-    const auto n = SM_ROWS_D(a);
-    lu.compute(Eigen::Map<const Eigen::MatrixXd>(SM_DATA_D(a), n, n));  // column-major both
-    const double smallest = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-    return smallest > 0.0 && std::isfinite(smallest) ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  s->ops->setup = [](SUNLinearSolver self, SUNMatrix) -> int {
+    return static_cast<NewtonSystem*>(self->content)->factorise() ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
   };
   s->ops->solve = [](SUNLinearSolver self, SUNMatrix, N_Vector x, N_Vector b, realtype) -> int {
-    auto& lu = static_cast<EigenLu*>(self->content)->lu;
-    const auto n = lu.rows();
-    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) =
-        lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n));
+    N_VScale(1.0, b, x);
+    static_cast<NewtonSystem*>(self->content)->solve(N_VGetArrayPointer(x));
     return SUNLS_SUCCESS;
   };
   s->ops->free = [](SUNLinearSolver self) -> int {
-    delete static_cast<EigenLu*>(self->content);
     self->content = nullptr;
     SUNLinSolFreeEmpty(self);
     return SUNLS_SUCCESS;
@@ -57,15 +47,15 @@ SUNLinearSolver make_eigen_lu(SUNContext context, int n) {
 }  // namespace
 
 struct Bdf::Sundials {
-  // The last difference-quotient Jacobian, kept here rather than in CVODE's saved copy:
-  // the Newton matrix I - gamma J is formed from it in one vectorised pass (CVODE's own
-  // copy and scale-add of its dense matrices took 5 % of a curve entry). A column whose
+  // The last difference-quotient Jacobian, kept here rather than in CVODE's saved copy
+  // (its copy and scale-add of dense matrices took 5 % of a curve entry). A column whose
   // right-hand side failed leaves it half written: not valid until formed again.
   Eigen::MatrixXd jacobian_saved;
   bool jacobian_valid = false;
+  std::unique_ptr<NewtonSystem> newton;
   SUNContext context = nullptr;
   N_Vector y = nullptr, scratch = nullptr, atol = nullptr;
-  SUNMatrix newton_matrix = nullptr;  // I - gamma J, factorised by the Eigen LU
+  SUNMatrix newton_matrix = nullptr;  // CVODE wants one; the Newton system holds its own
   SUNLinearSolver solver = nullptr;
   void* cvode = nullptr;
   bool initialised = false;
@@ -118,9 +108,9 @@ struct BdfCallbacks {
     }
     return true;
   }
-  // The Newton matrix A = I - gamma J, with a new J when CVODE judges the last one stale
-  // (jok false): element for element the arithmetic of CVODE's own linear system.
-  static int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix A, booleantype jok,
+  // The Newton system of I - gamma J, with a new J when CVODE judges the last one stale
+  // (jok false). CVODE's matrix A is left as it is: no solver reads it.
+  static int linear_system(realtype t, N_Vector y, N_Vector fy, SUNMatrix, booleantype jok,
                            booleantype* jcur, realtype gamma, void* user, N_Vector tmp, N_Vector, N_Vector) {
     Bdf& b = *static_cast<Bdf*>(user);
     Bdf::Sundials& s = *b.s_;
@@ -128,14 +118,12 @@ struct BdfCallbacks {
     if (!jok || !s.jacobian_valid) {
       s.jacobian_valid = false;
       if (!jacobian(b, t, y, fy, tmp, s.jacobian_saved)) return 1;  // recoverable
+      s.newton->set_jacobian(s.jacobian_saved);
       s.jacobian_valid = true;
       ++b.jacobians_;
       *jcur = SUNTRUE;
     }
-    const int n = b.n_;
-    Eigen::Map<Eigen::MatrixXd> a(SM_DATA_D(A), n, n);
-    a = -gamma * s.jacobian_saved;
-    a.diagonal().array() += 1.0;
+    s.newton->form(gamma);
     return 0;
   }
   // CVODE reports failures through its return codes, which step() turns into
@@ -155,7 +143,8 @@ Bdf::Bdf(int n, BdfOptions options)
             N_VGetArrayPointer(s_->atol));
   s_->newton_matrix = SUNDenseMatrix(n, n, s_->context);
   s_->jacobian_saved.resize(n, n);
-  s_->solver = make_eigen_lu(s_->context, n);
+  s_->newton = std::make_unique<NewtonSystem>(n, opt_.kinematic_pairs);
+  s_->solver = make_newton_solver(s_->context, s_->newton.get());
   s_->cvode = CVodeCreate(CV_BDF, s_->context);
   if (!s_->y || !s_->scratch || !s_->atol || !s_->newton_matrix || !s_->solver || !s_->cvode)
     throw std::runtime_error("BDF: SUNDIALS could not allocate");

@@ -1,12 +1,14 @@
 // A stiff integrator: SUNDIALS CVODE's variable-order BDF (orders 1-5) with a modified
-// Newton iteration on a dense LU factorisation of I - gamma J, J by difference quotients
-// and both reused over many steps, plus CVODE's root finding for events. Like the
-// explicit integrators it knows nothing of the physics: it sees a right-hand side over
-// n doubles, n root functions, and stop times at which the caller restarts it.
+// Newton iteration on an LU factorisation of I - gamma J (in the states its known rows
+// leave, newton_system.hpp), J by difference quotients and both reused over many steps,
+// plus CVODE's root finding for events. Like the explicit integrators it knows nothing of
+// the physics: it sees a right-hand side over n doubles, n root functions, stop times at
+// which the caller restarts it, and which states' derivatives are other states.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "integrators.hpp"
@@ -25,6 +27,10 @@ struct BdfOptions {
   int max_newton_iterations = 5;        // per step before the step counts as failed
   double gamma_change_for_setup = 0.6;  // relative change of h*beta that re-factorises
   int steps_per_jacobian = 200;         // at most, between Jacobians
+  // (q, v): state q's derivative is exactly state v's value (a position and its rate).
+  // Their rows of the Jacobian are then known, and the Newton system is solved in the
+  // other states (newton_system.hpp).
+  std::vector<std::pair<int, int>> kinematic_pairs;
 };
 
 class Bdf {
