@@ -37,10 +37,10 @@ vehicle:
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 4370.8491479686772 N
-    vertical_breakout: 16335.801798538305 N
-    warp_breakout: 6256.9794679792085 N*m
-    centreplate_breakout: 855.60475600197367 N*m
+    lateral_breakout: 19603.401270372331 N
+    vertical_breakout: 16326.156859271845 N
+    warp_breakout: 6257.7571437683664 N*m
+    centreplate_breakout: 855.60286453277411 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -25,23 +25,23 @@ vehicle:
     half_truck_spacing: 18.6 ft
     torsional_stiffness: 3e7 N*m/rad
   primary:
-    longitudinal_stiffness: 1461674.225776921 N/m
+    longitudinal_stiffness: 1476208.8328928093 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 528544887.9669742 N/m
+    lateral_stiffness: 10727029.963338606 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 110405617.56807603 N/m
-    bending_stiffness: 16049.263626019896 N*m
+    shear_stiffness: 117085536.55828428 N/m
+    bending_stiffness: 14041.20999747801 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 36960.645038695671 N
-    vertical_breakout: 3905.6318678554294 N
-    warp_breakout: 4461.0622750376897 N*m
-    centreplate_breakout: 418.90766653581016 N*m
+    lateral_breakout: 5593.9364961568854 N
+    vertical_breakout: 3936.8858817857886 N
+    warp_breakout: 7167.7564259948913 N*m
+    centreplate_breakout: 583.01428271101486 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

@@ -27,21 +27,21 @@ vehicle:
   primary:
     longitudinal_stiffness: 1459390.2937206363 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 3788820.0010582493 N/m
+    lateral_stiffness: 5966140.4541615602 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 10419579.247380627 N/m
-    bending_stiffness: 136132.55392064247 N*m
+    shear_stiffness: 9873012.0800328422 N/m
+    bending_stiffness: 105984.39405725036 N*m
   secondary:
     type: coulomb
     lateral_stiffness: 61932.0 lbf/ft
     vertical_stiffness: 257150.0 lbf/ft
     warp_stiffness: 3729000.0 lbf*ft/rad
     centreplate_stiffness: 0.0 lbf*ft/rad
-    lateral_breakout: 7921.1381952927013 N
-    vertical_breakout: 6233.194213396654 N
-    warp_breakout: 19267.01060920539 N*m
-    centreplate_breakout: 754.89898551785222 N*m
+    lateral_breakout: 21122.55088907103 N
+    vertical_breakout: 5783.1085269218675 N
+    warp_breakout: 6824.6261623163691 N*m
+    centreplate_breakout: 912.9403902504796 N*m
     lateral_band: 0.05 ft/s
     vertical_band: 0.02 ft/s
     warp_band: 0.01 rad/s

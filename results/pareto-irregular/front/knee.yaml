@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459465.7989113468 N/m
+    longitudinal_stiffness: 1459398.233998226 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 551087905.33537734 N/m
+    lateral_stiffness: 503141236.97318029 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460005.5537326157 N/m
-    bending_stiffness: 13562.618682123062 N*m
+    shear_stiffness: 1459395.5983707504 N/m
+    bending_stiffness: 13568.779427578778 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

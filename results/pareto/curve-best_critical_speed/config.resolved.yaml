@@ -25,13 +25,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459390.421
+    longitudinal_stiffness: 1459397.605
     longitudinal_damping: 0
-    lateral_stiffness: 583205489.8
+    lateral_stiffness: 582536962.4
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1459528.834
-    bending_stiffness: 13559.83147
+    shear_stiffness: 1459494.059
+    bending_stiffness: 13564.64725
   secondary:
     type: viscous
     wedge_damping: constant

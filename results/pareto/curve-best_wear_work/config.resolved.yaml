@@ -25,13 +25,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459516.129
+    longitudinal_stiffness: 1459390.517
     longitudinal_damping: 0
-    lateral_stiffness: 114707963.9
+    lateral_stiffness: 1478322.854
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1472962.285
-    bending_stiffness: 13627.20887
+    shear_stiffness: 1460711.021
+    bending_stiffness: 13570.16714
   secondary:
     type: viscous
     wedge_damping: constant

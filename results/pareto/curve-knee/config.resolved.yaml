@@ -25,13 +25,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459392.385
+    longitudinal_stiffness: 1459402.474
     longitudinal_damping: 0
-    lateral_stiffness: 328767533
+    lateral_stiffness: 4120106.796
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 1460028.215
-    bending_stiffness: 13559.17465
+    shear_stiffness: 1459535.637
+    bending_stiffness: 13560.12934
   secondary:
     type: viscous
     wedge_damping: constant

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.4209265385 N/m
+    longitudinal_stiffness: 1459397.6054369288 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 583205489.75519943 N/m
+    lateral_stiffness: 582536962.3946836 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1459528.8344704388 N/m
-    bending_stiffness: 13559.831473512149 N*m
+    shear_stiffness: 1459494.0586421203 N/m
+    bending_stiffness: 13564.647254360731 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

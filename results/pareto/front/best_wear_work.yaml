@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459516.1293866972 N/m
+    longitudinal_stiffness: 1459390.517202493 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 114707963.89770298 N/m
+    lateral_stiffness: 1478322.853533492 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1472962.2846040225 N/m
-    bending_stiffness: 13627.208868117788 N*m
+    shear_stiffness: 1460711.0212797513 N/m
+    bending_stiffness: 13570.167139689627 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459392.3852619508 N/m
+    longitudinal_stiffness: 1459402.4741536439 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 328767533.00472021 N/m
+    lateral_stiffness: 4120106.7962071197 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 1460028.2145973784 N/m
-    bending_stiffness: 13559.174648115721 N*m
+    shear_stiffness: 1459535.63668715 N/m
+    bending_stiffness: 13560.129338529816 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft

@@ -25,13 +25,13 @@ vehicle:
     hinge_height: 0.9125712
     half_truck_spacing: 5.66928
   primary:
-    longitudinal_stiffness: 1459390.294
+    longitudinal_stiffness: 1459390.31
     longitudinal_damping: 0
-    lateral_stiffness: 212052093.3
+    lateral_stiffness: 385837873.4
     lateral_damping: 0
   interaxle:
-    shear_stiffness: 16244900.9
-    bending_stiffness: 13575.22369
+    shear_stiffness: 1466126.447
+    bending_stiffness: 13558.17948
   secondary:
     type: viscous
     wedge_damping: constant

@@ -24,13 +24,13 @@ vehicle:
     hinge_height: 2.994 ft
     half_truck_spacing: 18.6 ft
   primary:
-    longitudinal_stiffness: 1459390.2937206363 N/m
+    longitudinal_stiffness: 1459390.3103108758 N/m
     longitudinal_damping: 0.0 lbf*s/ft
-    lateral_stiffness: 212052093.34051016 N/m
+    lateral_stiffness: 385837873.37082952 N/m
     lateral_damping: 0.0 lbf*s/ft
   interaxle:
-    shear_stiffness: 16244900.898618018 N/m
-    bending_stiffness: 13575.223690220268 N*m
+    shear_stiffness: 1466126.4473242732 N/m
+    bending_stiffness: 13558.179483314003 N*m
   secondary:
     type: viscous
     lateral_stiffness: 24000.0 lbf/ft
