@@ -53,6 +53,7 @@ struct Bdf::Sundials {
   Eigen::MatrixXd jacobian_saved;
   bool jacobian_valid = false;
   std::unique_ptr<NewtonSystem> newton;
+  bool wrong_pair = false;  // a kinematic pair's position row was not its rate's
   SUNContext context = nullptr;
   N_Vector y = nullptr, scratch = nullptr, atol = nullptr;
   SUNMatrix newton_matrix = nullptr;  // CVODE wants one; the Newton system holds its own
@@ -118,7 +119,10 @@ struct BdfCallbacks {
     if (!jok || !s.jacobian_valid) {
       s.jacobian_valid = false;
       if (!jacobian(b, t, y, fy, tmp, s.jacobian_saved)) return 1;  // recoverable
-      s.newton->set_jacobian(s.jacobian_saved);
+      if (!s.newton->set_jacobian(s.jacobian_saved)) {
+        s.wrong_pair = true;
+        return -1;  // unrecoverable: step() says why
+      }
       s.jacobian_valid = true;
       ++b.jacobians_;
       *jcur = SUNTRUE;
@@ -201,7 +205,8 @@ Bdf::Outcome Bdf::step(double t_stop) {
   const int flag = CVode(m, t_stop, s_->y, &t_reached, CV_ONE_STEP);
   if (flag < 0) {
     char* name = CVodeGetReturnFlagName(flag);  // malloc'ed: ours to free
-    message_ = name ? name : "CVODE failure";
+    message_ = s_->wrong_pair ? "a kinematic pair's position does not have its rate for derivative"
+                              : name ? name : "CVODE failure";
     std::free(name);
     return Outcome::failed;
   }

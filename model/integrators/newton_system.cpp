@@ -20,16 +20,15 @@ NewtonSystem::NewtonSystem(int n, std::vector<KinematicPair> pairs)
   }
 }
 
-void NewtonSystem::set_jacobian(const Eigen::MatrixXd& J) {
-  // Alone: outside the pairs, its row and column zero off the diagonal (the positions'
-  // rows, known exactly, do not count).
+bool NewtonSystem::set_jacobian(const Eigen::MatrixXd& J) {
+  for (const auto& [q, v] : pairs_)
+    for (int j = 0; j < n_; ++j)
+      if (j == v ? !(std::abs(J(q, j) - 1.0) < 1e-6) : J(q, j) != 0.0) return false;
+  // Alone: outside the pairs, its row and column zero off the diagonal.
   auto alone = [&](int z) {
     if (in_pair_[static_cast<std::size_t>(z)]) return false;
-    for (int j = 0; j < n_; ++j) {
-      if (j == z) continue;
-      if (J(z, j) != 0.0) return false;
-      if (!position_[static_cast<std::size_t>(j)] && J(j, z) != 0.0) return false;
-    }
+    for (int j = 0; j < n_; ++j)
+      if (j != z && (J(z, j) != 0.0 || J(j, z) != 0.0)) return false;
     return true;
   };
   rest_.clear();
@@ -59,9 +58,13 @@ void NewtonSystem::set_jacobian(const Eigen::MatrixXd& J) {
   jacobian_alone_.resize(static_cast<Eigen::Index>(alone_.size()));
   for (std::size_t k = 0; k < alone_.size(); ++k)
     jacobian_alone_[static_cast<Eigen::Index>(k)] = J(alone_[k], alone_[k]);
+  // Sized here, so that form(), factorise() and solve() do not allocate.
   reduced_.resize(m, m);
   coupling_.resize(m, pair_count);
   solved_.resize(m);
+  alone_diagonal_.resize(static_cast<Eigen::Index>(alone_.size()));
+  if (lu_.rows() != m) lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+  return true;
 }
 
 void NewtonSystem::form(double gamma) {
@@ -71,7 +74,7 @@ void NewtonSystem::form(double gamma) {
   coupling_ = gamma * jacobian_positions_;
   for (std::size_t p = 0; p < rate_place_.size(); ++p)
     reduced_.col(rate_place_[p]) -= gamma * coupling_.col(static_cast<Eigen::Index>(p));
-  alone_diagonal_ = 1.0 - gamma * jacobian_alone_.array();
+  alone_diagonal_.array() = 1.0 - gamma * jacobian_alone_.array();
 }
 
 bool NewtonSystem::factorise() {

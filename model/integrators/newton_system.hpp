@@ -34,9 +34,11 @@ class NewtonSystem {
   // Throws std::invalid_argument for pairs out of range, a state in two pairs, or q == v.
   NewtonSystem(int n, std::vector<KinematicPair> pairs);
 
-  // Takes a new Jacobian J (n x n; its rows of the pairs' positions are not read): which
-  // states are solved alone, and the parts of J the reduced system is made of.
-  void set_jacobian(const Eigen::MatrixXd& jacobian);
+  // Takes a new Jacobian J (n x n): which states are solved alone, and the parts of J the
+  // reduced system is made of. The rows of the pairs' positions are only checked: false,
+  // and nothing taken, when one is not its rate's (a difference quotient has 1 there to
+  // rounding and 0 elsewhere), a pair that the caller declared wrongly.
+  bool set_jacobian(const Eigen::MatrixXd& jacobian);
   // Forms the reduced system of I - gamma J for the last Jacobian.
   void form(double gamma);
   // Factorises what form() left; false when the matrix is singular (or not finite).

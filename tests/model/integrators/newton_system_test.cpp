@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "integrators/bdf.hpp"
 
@@ -49,7 +51,7 @@ TEST(NewtonSystem, SolvesAsTheWholeMatrixDoes) {
   NewtonSystem system(n, kPairs);
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const Eigen::MatrixXd J = structured_jacobian(n, kPairs, alone, seed);
-    system.set_jacobian(J);
+    ASSERT_TRUE(system.set_jacobian(J));
     EXPECT_EQ(system.reduced_size(), n - 4 - 2);
     for (double gamma : {1e-5, 1e-3, 0.02}) {
       system.form(gamma);
@@ -63,14 +65,14 @@ TEST(NewtonSystem, SolvesAsTheWholeMatrixDoes) {
   }
 }
 
-TEST(NewtonSystem, IgnoresTheComputedRowsOfThePositions) {
-  // A difference-quotient Jacobian has 1 + rounding at (q, v): the exact row is used.
+TEST(NewtonSystem, UsesTheExactRowsOfThePositions) {
+  // A difference-quotient Jacobian has 1 + rounding at (q, v): the exact 1 is used.
   const int n = 12;
   NewtonSystem system(n, kPairs);
   Eigen::MatrixXd J = structured_jacobian(n, kPairs, {}, 7);
   const Eigen::MatrixXd exact = J;
   for (const auto& [q, v] : kPairs) J(q, v) = 1.0 + 3e-9;
-  system.set_jacobian(J);
+  ASSERT_TRUE(system.set_jacobian(J));
   system.form(0.01);
   ASSERT_TRUE(system.factorise());
   Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
@@ -85,7 +87,7 @@ TEST(NewtonSystem, StatesCoupledOneWayAreNotAlone) {
   NewtonSystem system(n, kPairs);
   Eigen::MatrixXd J = structured_jacobian(n, kPairs, {5}, 3);
   J(5, 7) = 2.0;  // state 5's derivative depends on state 7; no one depends on state 5
-  system.set_jacobian(J);
+  ASSERT_TRUE(system.set_jacobian(J));
   EXPECT_EQ(system.reduced_size(), n - 4);
   system.form(0.05);
   ASSERT_TRUE(system.factorise());
@@ -100,11 +102,81 @@ TEST(NewtonSystem, RefusesASingularMatrix) {
   NewtonSystem system(n, kPairs);
   Eigen::MatrixXd J = structured_jacobian(n, kPairs, {5}, 4);
   J(5, 5) = 100.0;  // 1 - gamma J_55 = 0 at gamma = 0.01
-  system.set_jacobian(J);
+  ASSERT_TRUE(system.set_jacobian(J));
   system.form(0.01);
   EXPECT_FALSE(system.factorise());
   system.form(0.02);
   EXPECT_TRUE(system.factorise());
+}
+
+TEST(NewtonSystem, RefusesASingularReducedMatrix) {
+  NewtonSystem system(2, {});
+  Eigen::MatrixXd J(2, 2);
+  J << 1.0, 1.0, 0.0, 0.5;  // I - J has a zero first column
+  ASSERT_TRUE(system.set_jacobian(J));
+  system.form(1.0);
+  EXPECT_FALSE(system.factorise());
+  system.form(0.5);
+  EXPECT_TRUE(system.factorise());
+}
+
+TEST(NewtonSystem, ARateIsNeverSolvedAlone) {
+  // State 3 (a rate) with its row and column zero but for its position's row.
+  const int n = 12;
+  NewtonSystem system(n, kPairs);
+  Eigen::MatrixXd J = structured_jacobian(n, kPairs, {3, 5}, 5);
+  ASSERT_TRUE(system.set_jacobian(J));
+  EXPECT_EQ(system.reduced_size(), n - 4 - 1);
+  system.form(0.03);
+  ASSERT_TRUE(system.factorise());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -2.0, 1.0);
+  Eigen::VectorXd x = b;
+  system.solve(x.data());
+  EXPECT_LT((x - dense_solution(J, 0.03, b)).norm(), 1e-11 * b.norm());
+}
+
+TEST(NewtonSystem, FollowsThePartitionFromOneJacobianToTheNext) {
+  // A friction element that starts to stick: its state leaves the ones solved alone.
+  const int n = 12;
+  NewtonSystem system(n, kPairs);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 0.5, 4.0);
+  for (const std::vector<int>& alone : {std::vector<int>{5, 11}, std::vector<int>{}, std::vector<int>{7}}) {
+    const Eigen::MatrixXd J = structured_jacobian(n, kPairs, alone, 11);
+    ASSERT_TRUE(system.set_jacobian(J));
+    EXPECT_EQ(system.reduced_size(), n - 4 - static_cast<int>(alone.size()));
+    system.form(0.02);
+    ASSERT_TRUE(system.factorise());
+    Eigen::VectorXd x = b;
+    system.solve(x.data());
+    EXPECT_LT((x - dense_solution(J, 0.02, b)).norm(), 1e-11 * b.norm()) << alone.size() << " alone";
+  }
+}
+
+TEST(NewtonSystem, SolvesADiagonalSystemWithNoMatrixLeft) {
+  NewtonSystem system(3, {});
+  const Eigen::MatrixXd J = Eigen::Vector3d(-2.0, 0.0, 5.0).asDiagonal();
+  ASSERT_TRUE(system.set_jacobian(J));
+  EXPECT_EQ(system.reduced_size(), 0);
+  system.form(0.1);
+  ASSERT_TRUE(system.factorise());
+  double x[3] = {1.2, -3.0, 1.0};
+  system.solve(x);
+  EXPECT_DOUBLE_EQ(x[0], 1.2 / 1.2);
+  EXPECT_DOUBLE_EQ(x[1], -3.0);
+  EXPECT_DOUBLE_EQ(x[2], 1.0 / 0.5);
+}
+
+TEST(NewtonSystem, RefusesAJacobianWhosePositionRowIsNotItsRate) {
+  const int n = 12;
+  NewtonSystem system(n, kPairs);
+  Eigen::MatrixXd J = structured_jacobian(n, kPairs, {}, 2);
+  J(6, 8) = 1.5;  // state 6's derivative is not state 8's value
+  EXPECT_FALSE(system.set_jacobian(J));
+  J(6, 8) = 1.0;
+  J(6, 5) = 1e-3;  // nor when it reads another state too
+  EXPECT_FALSE(system.set_jacobian(J));
+  J(6, 5) = 0.0;
+  EXPECT_TRUE(system.set_jacobian(J));
 }
 
 TEST(NewtonSystem, RefusesPairsItCannotUse) {
@@ -131,6 +203,7 @@ TEST(NewtonSystem, TheIntegratorFollowsAStiffOscillatorWithThePair) {
   const double d = std::sqrt(O::c * O::c - 4.0 * O::k), s1 = 0.5 * (-O::c + d), s2 = 0.5 * (-O::c - d);
   // x(0) = 1, v(0) = 0: x = (s2 e^{s1 t} - s1 e^{s2 t}) / (s2 - s1).
   auto exact = [&](double t) { return (s2 * std::exp(s1 * t) - s1 * std::exp(s2 * t)) / (s2 - s1); };
+  std::vector<IntegratorStats> runs;
   for (bool paired : {false, true}) {
     BdfOptions o;
     o.relative_tolerance = 1e-7;
@@ -149,7 +222,28 @@ TEST(NewtonSystem, TheIntegratorFollowsAStiffOscillatorWithThePair) {
     bdf.add_stats(stats);
     // RK4 is stable below h = 2.785 / 1979.8 s: at least 1,422 steps to t = 2 s.
     EXPECT_LT(stats.accepted_steps, 700) << (paired ? "paired" : "unpaired");
+    runs.push_back(stats);
   }
+  // The same Newton matrix solved two ways: a wrong one (a term of the reduction left out)
+  // would converge more slowly, reject steps and re-form Jacobians.
+  EXPECT_EQ(runs[1].jacobians, runs[0].jacobians);
+  EXPECT_NEAR(static_cast<double>(runs[1].accepted_steps), static_cast<double>(runs[0].accepted_steps),
+              0.02 * static_cast<double>(runs[0].accepted_steps));
+  EXPECT_LE(runs[1].rejected_steps, runs[0].rejected_steps + 1);
+}
+
+TEST(NewtonSystem, TheIntegratorStopsOnAPairDeclaredWrongly) {
+  BdfOptions o;
+  o.absolute_tolerance = {1e-10, 1e-8, 1e-10};
+  o.kinematic_pairs = {{1, 0}};  // v' is not x
+  Bdf bdf(3, o);
+  bdf.set_rhs(&Oscillator::rhs, nullptr);
+  const double x0[3] = {1.0, 0.0, 0.0};
+  ASSERT_TRUE(bdf.start(0.0, x0));
+  Bdf::Outcome outcome = Bdf::Outcome::step;
+  for (int k = 0; k < 10 && outcome != Bdf::Outcome::failed; ++k) outcome = bdf.step(1.0);
+  EXPECT_EQ(outcome, Bdf::Outcome::failed);
+  EXPECT_NE(std::string(bdf.message()).find("kinematic pair"), std::string::npos) << bdf.message();
 }
 
 }  // namespace
