@@ -5,7 +5,10 @@ find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
 find_library(SUNDIALS_SUNMATRIXDENSE sundials_sunmatrixdense REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 
-add_library(truckopt_integrators bdf.cpp newton_system.cpp)
+add_library(truckopt_integrators bdf.cpp newton_system.cpp serial_vector_ops.cpp)
+# The same arithmetic as SUNDIALS' own vector operations, bit for bit: no fused multiply-adds
+# where a build for a newer processor could contract them (serial_vector_ops.hpp).
+set_source_files_properties(serial_vector_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(truckopt_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(truckopt_integrators PRIVATE ${SUNDIALS_INCLUDE_DIR})
 truckopt_archive_in_executables(cvode ${SUNDIALS_CVODE} libsundials_cvode.a)

@@ -1,6 +1,7 @@
 #include "bdf.hpp"
 
 #include "newton_system.hpp"
+#include "serial_vector_ops.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -143,6 +144,8 @@ Bdf::Bdf(int n, BdfOptions options)
   s_->y = N_VNew_Serial(n, s_->context);
   s_->scratch = N_VNew_Serial(n, s_->context);
   s_->atol = N_VNew_Serial(n, s_->context);
+  for (N_Vector v : {s_->y, s_->scratch, s_->atol})
+    if (v) use_compiled_vector_ops(v);  // CVODE's own vectors are clones of y
   std::copy(opt_.absolute_tolerance.begin(), opt_.absolute_tolerance.end(),
             N_VGetArrayPointer(s_->atol));
   s_->newton_matrix = SUNDenseMatrix(n, n, s_->context);
