@@ -4,6 +4,10 @@
 
 #include <cmath>
 
+#ifdef __FAST_MATH__
+#error "serial_vector_ops.cpp must keep SUNDIALS' arithmetic: build it without -ffast-math"
+#endif
+
 namespace truckopt {
 namespace {
 
@@ -26,11 +30,19 @@ void linear_sum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   }
 }
 
+// Into another vector SUNDIALS copies for c = 1 and negates for c = -1: the same numbers
+// as c x, and the same bits for a NaN too.
 void scale(realtype c, N_Vector x, N_Vector z) {
   const long n = length(x);
   const double* xd = data(x);
   double* zd = data(z);
-  for (long i = 0; i < n; ++i) zd[i] = c * xd[i];
+  if (z != x && c == 1.0) {
+    for (long i = 0; i < n; ++i) zd[i] = xd[i];
+  } else if (z != x && c == -1.0) {
+    for (long i = 0; i < n; ++i) zd[i] = -xd[i];
+  } else {
+    for (long i = 0; i < n; ++i) zd[i] = c * xd[i];
+  }
 }
 
 void constant(realtype c, N_Vector z) {
