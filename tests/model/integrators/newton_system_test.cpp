@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,17 @@ Eigen::VectorXd dense_solution(const Eigen::MatrixXd& J, double gamma, const Eig
   return A.fullPivLu().solve(b);
 }
 
+// The system's solution of (I - gamma J) x = b for the Jacobian it was last given, relative
+// to a dense solve of the whole matrix; infinity when it would not factorise.
+double relative_error(NewtonSystem& system, const Eigen::MatrixXd& J, double gamma, const Eigen::VectorXd& b) {
+  system.form(gamma);
+  if (!system.factorise()) return std::numeric_limits<double>::infinity();
+  Eigen::VectorXd x = b;
+  system.solve(x.data());
+  const Eigen::VectorXd expected = dense_solution(J, gamma, b);
+  return (x - expected).norm() / expected.norm();
+}
+
 const std::vector<KinematicPair> kPairs = {{0, 3}, {1, 4}, {6, 8}, {9, 2}};
 
 TEST(NewtonSystem, SolvesAsTheWholeMatrixDoes) {
@@ -54,13 +66,8 @@ TEST(NewtonSystem, SolvesAsTheWholeMatrixDoes) {
     ASSERT_TRUE(system.set_jacobian(J));
     EXPECT_EQ(system.reduced_size(), n - 4 - 2);
     for (double gamma : {1e-5, 1e-3, 0.02}) {
-      system.form(gamma);
-      ASSERT_TRUE(system.factorise());
       const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array() * (1.0 + seed);
-      Eigen::VectorXd x = b;
-      system.solve(x.data());
-      const Eigen::VectorXd expected = dense_solution(J, gamma, b);
-      EXPECT_LT((x - expected).norm(), 1e-11 * expected.norm()) << "seed " << seed << ", gamma " << gamma;
+      EXPECT_LT(relative_error(system, J, gamma, b), 1e-11) << "seed " << seed << ", gamma " << gamma;
     }
   }
 }
@@ -73,12 +80,7 @@ TEST(NewtonSystem, UsesTheExactRowsOfThePositions) {
   const Eigen::MatrixXd exact = J;
   for (const auto& [q, v] : kPairs) J(q, v) = 1.0 + 3e-9;
   ASSERT_TRUE(system.set_jacobian(J));
-  system.form(0.01);
-  ASSERT_TRUE(system.factorise());
-  Eigen::VectorXd x = Eigen::VectorXd::Ones(n);
-  system.solve(x.data());
-  const Eigen::VectorXd expected = dense_solution(exact, 0.01, Eigen::VectorXd::Ones(n));
-  EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_LT(relative_error(system, exact, 0.01, Eigen::VectorXd::Ones(n)), 1e-12);
 }
 
 TEST(NewtonSystem, StatesCoupledOneWayAreNotAlone) {
@@ -89,12 +91,7 @@ TEST(NewtonSystem, StatesCoupledOneWayAreNotAlone) {
   J(5, 7) = 2.0;  // state 5's derivative depends on state 7; no one depends on state 5
   ASSERT_TRUE(system.set_jacobian(J));
   EXPECT_EQ(system.reduced_size(), n - 4);
-  system.form(0.05);
-  ASSERT_TRUE(system.factorise());
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 3.0);
-  Eigen::VectorXd x = b;
-  system.solve(x.data());
-  EXPECT_LT((x - dense_solution(J, 0.05, b)).norm(), 1e-11 * b.norm());
+  EXPECT_LT(relative_error(system, J, 0.05, Eigen::VectorXd::LinSpaced(n, 1.0, 3.0)), 1e-11);
 }
 
 TEST(NewtonSystem, RefusesASingularMatrix) {
@@ -127,12 +124,7 @@ TEST(NewtonSystem, ARateIsNeverSolvedAlone) {
   Eigen::MatrixXd J = structured_jacobian(n, kPairs, {3, 5}, 5);
   ASSERT_TRUE(system.set_jacobian(J));
   EXPECT_EQ(system.reduced_size(), n - 4 - 1);
-  system.form(0.03);
-  ASSERT_TRUE(system.factorise());
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -2.0, 1.0);
-  Eigen::VectorXd x = b;
-  system.solve(x.data());
-  EXPECT_LT((x - dense_solution(J, 0.03, b)).norm(), 1e-11 * b.norm());
+  EXPECT_LT(relative_error(system, J, 0.03, Eigen::VectorXd::LinSpaced(n, -2.0, 1.0)), 1e-11);
 }
 
 TEST(NewtonSystem, FollowsThePartitionFromOneJacobianToTheNext) {
@@ -144,11 +136,7 @@ TEST(NewtonSystem, FollowsThePartitionFromOneJacobianToTheNext) {
     const Eigen::MatrixXd J = structured_jacobian(n, kPairs, alone, 11);
     ASSERT_TRUE(system.set_jacobian(J));
     EXPECT_EQ(system.reduced_size(), n - 4 - static_cast<int>(alone.size()));
-    system.form(0.02);
-    ASSERT_TRUE(system.factorise());
-    Eigen::VectorXd x = b;
-    system.solve(x.data());
-    EXPECT_LT((x - dense_solution(J, 0.02, b)).norm(), 1e-11 * b.norm()) << alone.size() << " alone";
+    EXPECT_LT(relative_error(system, J, 0.02, b), 1e-11) << alone.size() << " alone";
   }
 }
 
