@@ -22,8 +22,9 @@ namespace truckopt {
 
 namespace {
 
-// CVODE's linear solver: the Newton system of newton_system.hpp, in place of CVODE's own
-// dense LU of all n states (and of Eigen's, a third of a curve entry's time before it).
+// CVODE's linear solver: the Newton system of newton_system.hpp, in place of an LU of all
+// n states (SUNDIALS' own took a third of a curve entry; Eigen's, of the 54 states, a
+// tenth of a default run's instructions).
 SUNLinearSolver make_newton_solver(SUNContext context, NewtonSystem* system) {
   SUNLinearSolver s = SUNLinSolNewEmpty(context);
   if (!s) return nullptr;
